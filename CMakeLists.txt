@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.18)
+project(windborne VERSION 0.1.0 LANGUAGES CXX)
+
+# windborne: plate-type windborne debris flight on Bullet (double precision).
+# Layers: fluid/ (wind solver, no Bullet) <- plugin/ (Bullet extension) <- demos/.
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Samples, tests and benchmarks only when windborne is the top-level project (Box2D's rule):
+# consumers that add_subdirectory() us get just the libraries.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(WB_TOP_LEVEL ON)
+else()
+  set(WB_TOP_LEVEL OFF)
+endif()
+option(WB_BUILD_DEMOS "Build demos/" ${WB_TOP_LEVEL})
+option(WB_BUILD_TESTS "Build tests/" ${WB_TOP_LEVEL})
+option(WB_BUILD_BENCH "Build bench/" ${WB_TOP_LEVEL})
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(WindborneDeps)
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+add_subdirectory(fluid)
+add_subdirectory(plugin)
+if(WB_BUILD_DEMOS)
+  add_subdirectory(demos)
+endif()
+if(WB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(WB_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

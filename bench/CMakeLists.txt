@@ -1,0 +1,11 @@
+# Benchmarks: each prints its baseline and a ratio in the same run. Never run by ctest.
+file(GLOB WB_BENCH_MAINS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${WB_BENCH_MAINS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE windborne::plugin windborne::fluid benchmark::benchmark)
+  if(TARGET windborne_demo_common)
+    target_link_libraries(${name} PRIVATE windborne_demo_common)
+  endif()
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endforeach()

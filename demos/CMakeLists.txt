@@ -1,0 +1,14 @@
+# Shared demo support (CLI parsing, JSON, atomic file output, PNG canvas and plots, scenes).
+file(GLOB WB_DEMO_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+add_library(windborne_demo_common ${WB_DEMO_COMMON})
+target_include_directories(windborne_demo_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(windborne_demo_common PUBLIC windborne::plugin ZLIB::ZLIB)
+
+# One executable per demos/wb_*.cpp.
+file(GLOB WB_DEMO_MAINS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wb_*.cpp)
+foreach(src ${WB_DEMO_MAINS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE windborne_demo_common windborne::fluid)
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+endforeach()

@@ -1,0 +1,113 @@
+// windborne: the aerodynamics plugin for a btDiscreteDynamicsWorld.
+//
+// Substep contract (bullet-notes sections 1.2-1.5, 2.3, 2.6):
+// - When it runs. install() takes the world's single internal PRE-tick callback slot and the
+//   world user-info pointer, and registers the plugin as a btActionInterface. Bullet then calls
+//   applyAerodynamics(dt) at the start of every internal substep, before collision detection and
+//   the constraint solver, and updateAction(dt) after that substep's integration. If you already
+//   own the pre-tick callback, do not install(); call applyAerodynamics(dt) from your callback and
+//   add the plugin with world->addAction() yourself (impact detection lives in updateAction).
+// - What it reads. Each registered body's centre-of-mass transform, linear and angular velocity
+//   at t(n), the start of the substep (never the interpolated motion states), plus the wind at
+//   the centroids at t(n). Time t is accumulated by the plugin from the substep lengths it sees.
+// - How loads reach Bullet. The load is applied as impulses F dt and M dt
+//   (applyCentralImpulse, applyTorqueImpulse): they never accumulate across substeps, never
+//   remove gravity or user forces, and are exact for any number of substeps per stepSimulation.
+// - Rotation. Bullet's gyroscopic flags are cleared on registered bodies (flags = 0 gives no
+//   Dzhanibekov effect; the default implicit term loses half the rotational energy in 30 s at
+//   60 Hz). The plugin instead advances the torque-free Euler equations I dw/dt = -w x I w in the
+//   body frame with one RK4 step per substep, before the impulses (Gyroscopic::TorqueFreeRk4).
+// - Guards. Bullet's orientation update distorts rotations once |omega| dt > pi/4; the plugin
+//   throws wb::SimulationError when a body reaches that, and when any state or load is not
+//   finite, naming the body, the time and the value. Keep |omega| dt well below pi/4.
+// - Sleeping. Registered bodies get DISABLE_DEACTIVATION (a sleeping body ignores impulses).
+// - 2D models. Bodies of a planar() model are constrained to the XY plane (linear factor
+//   (1,1,0), angular factor (0,0,1)) when added.
+#ifndef WINDBORNE_AERO_PLUGIN_H
+#define WINDBORNE_AERO_PLUGIN_H
+
+#include <vector>
+
+#include <BulletDynamics/Dynamics/btActionInterface.h>
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+
+#include "windborne/force_model.h"
+#include "windborne/plate.h"
+#include "windborne/wind_field.h"
+
+namespace wb {
+
+enum class Gyroscopic {
+	TorqueFreeRk4,   // default: plugin-side RK4 body-frame update, energy and |L| conserved
+	BulletImplicit,  // leave Bullet's BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY (dissipative)
+};
+
+// First contact of a registered body with anything (ground, building, another plate).
+// The state is the one at the start of the substep in which the contact first appeared, i.e.
+// just before the contact impulse: the impact state.
+struct ImpactRecord {
+	bool happened = false;
+	double t = 0;                 // [s]
+	btVector3 x_WP{0, 0, 0};      // centroid [m]
+	btVector3 v_WP{0, 0, 0};      // [m/s]
+	btVector3 w_WP{0, 0, 0};      // [rad/s]
+	double speed = 0;             // |v_WP| [m/s]
+	double kinetic_energy = 0;    // translational + rotational, m v^2/2 + w.I w/2 [J]
+	double momentum = 0;          // |m v_WP| [kg m/s]
+	const btCollisionObject* other = nullptr;  // what it hit
+};
+
+struct AeroPluginDef {
+	double air_density = 1.225;             // rho [kg/m^3]
+	const WindField* wind = nullptr;        // non-owning; required
+	ForceModel* model = nullptr;            // non-owning; default model for addBody()
+	Gyroscopic gyroscopic = Gyroscopic::TorqueFreeRk4;
+	double contact_distance = 1e-3;         // a manifold point closer than this counts as contact [m]
+};
+
+ATTRIBUTE_ALIGNED16(class) AeroPlugin : public btActionInterface {
+public:
+	BT_DECLARE_ALIGNED_ALLOCATOR();
+
+	explicit AeroPlugin(const AeroPluginDef& def);  // validates, throws wb::InputError
+	~AeroPlugin() override;
+
+	// Registers a body (non-owning). model == nullptr uses the plugin's default model. Returns the
+	// body's index. Sets DISABLE_DEACTIVATION, the gyroscopic treatment and planar factors.
+	int addBody(btRigidBody* body, const PlateGeometry& geometry, ForceModel* model = nullptr);
+	int addPlate(Plate& plate, ForceModel* model = nullptr);
+	void removeBody(btRigidBody* body);
+	int bodyCount() const;
+
+	// Takes the world's pre-tick slot and user-info pointer, and adds the action. One plugin per world.
+	void install(btDiscreteDynamicsWorld* world);
+	void uninstall();
+
+	// The per-substep work (see the contract above). Call it yourself only if you did not install().
+	void applyAerodynamics(btScalar dt);
+
+	// btActionInterface: impact detection after each substep; force arrows for debug drawing.
+	void updateAction(btCollisionWorld* world, btScalar dt) override;
+	void debugDraw(btIDebugDraw* drawer) override;
+
+	double time() const;                        // accumulated simulated time [s]
+	const AeroLoad& lastLoad(int index) const;  // load applied in the last substep
+	const ImpactRecord& impact(int index) const;
+	btRigidBody* body(int index) const;
+
+private:
+	struct Entry;
+	static void preTick(btDynamicsWorld* world, btScalar dt);
+	AeroPluginDef m_def;
+	btDiscreteDynamicsWorld* m_world = nullptr;
+	std::vector<Entry*> m_entries;
+	double m_time = 0;
+	// scratch, grouped by model
+	std::vector<AeroBody> m_batch;
+	std::vector<AeroLoad> m_batchLoads;
+};
+
+}  // namespace wb
+
+#endif

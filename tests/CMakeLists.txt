@@ -1,0 +1,25 @@
+include(GoogleTest)
+
+# tests/plugin: one executable, discovered test by test.
+file(GLOB WB_PLUGIN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.cpp)
+add_executable(plugin_tests ${WB_PLUGIN_TESTS})
+target_include_directories(plugin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(plugin_tests PRIVATE windborne::plugin GTest::gtest GTest::gtest_main)
+gtest_discover_tests(plugin_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin)
+
+file(GLOB WB_FLUID_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fluid/*.cpp)
+if(WB_FLUID_TESTS)
+  add_executable(fluid_tests ${WB_FLUID_TESTS})
+  target_link_libraries(fluid_tests PRIVATE windborne::fluid GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(fluid_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fluid)
+endif()
+
+# tests/demos: the command-line tools, run as a user would (paths passed in by CMake).
+file(GLOB WB_DEMO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demos/*.cpp)
+if(WB_DEMO_TESTS AND WB_BUILD_DEMOS)
+  add_executable(demo_tests ${WB_DEMO_TESTS})
+  target_link_libraries(demo_tests PRIVATE windborne_demo_common GTest::gtest GTest::gtest_main)
+  target_compile_definitions(demo_tests PRIVATE WB_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  add_dependencies(demo_tests wb_flight)
+  gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
+endif()
