@@ -12,3 +12,11 @@ foreach(src ${WB_DEMO_MAINS})
   target_link_libraries(${name} PRIVATE windborne_demo_common windborne::fluid)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endforeach()
+
+# wb_fluid's validation cases register themselves (demos/fluid_cases/*.cpp); they are compiled
+# straight into the executable so that their static registrars are always linked.
+file(GLOB WB_FLUID_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fluid_cases/*.cpp)
+if(TARGET wb_fluid)
+  target_sources(wb_fluid PRIVATE ${WB_FLUID_CASES})
+  target_include_directories(wb_fluid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fluid_cases)
+endif()
