@@ -43,7 +43,10 @@ enum class Gyroscopic {
 	BulletImplicit,  // leave Bullet's BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY (dissipative)
 };
 
-// First contact of a registered body with anything (ground, building, another plate).
+// First contact of a registered body with anything (ground, building, another plate): the first
+// substep after which a contact manifold of the body holds a point closer than
+// AeroPluginDef::contact_distance, or a point at which the contact solver applied an impulse in
+// that substep (a speculative or CCD predictive contact that stopped the body at the surface).
 // The state is the one at the start of the substep in which the contact first appeared, i.e.
 // just before the contact impulse: the impact state.
 struct ImpactRecord {
@@ -74,7 +77,10 @@ public:
 	~AeroPlugin() override;
 
 	// Registers a body (non-owning). model == nullptr uses the plugin's default model. Returns the
-	// body's index. Sets DISABLE_DEACTIVATION, the gyroscopic treatment and planar factors.
+	// body's index. Sets DISABLE_DEACTIVATION, the gyroscopic treatment and planar factors (a
+	// planar model needs the body already in planar motion: v_z = 0, w_x = w_y = 0, span along
+	// +Z; else InputError). removeBody restores the body's flags, factors and activation state;
+	// the indices of later bodies shift down by one (AeroBody::id stays stable).
 	int addBody(btRigidBody* body, const PlateGeometry& geometry, ForceModel* model = nullptr);
 	int addPlate(Plate& plate, ForceModel* model = nullptr);
 	void removeBody(btRigidBody* body);
@@ -103,9 +109,13 @@ private:
 	btDiscreteDynamicsWorld* m_world = nullptr;
 	std::vector<Entry*> m_entries;
 	double m_time = 0;
+	double m_substepStart = 0;  // time at the start of the current substep [s]
+	int m_nextId = 0;
 	// scratch, grouped by model
 	std::vector<AeroBody> m_batch;
 	std::vector<AeroLoad> m_batchLoads;
+	std::vector<std::size_t> m_batchIndex;
+	std::vector<char> m_done;
 };
 
 }  // namespace wb
