@@ -1,0 +1,55 @@
+// windborne demos: line plots on a Canvas (axes, ticks, tick labels, axis labels, title,
+// several series with colours and a legend, dashed lines for fits, shaded +-sigma bands).
+#ifndef WINDBORNE_DEMOS_PLOT_H
+#define WINDBORNE_DEMOS_PLOT_H
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "canvas.h"
+
+namespace wb {
+
+// One polyline in data coordinates. Non-finite points break the line.
+struct PlotSeries {
+	std::vector<double> x, y;
+	Rgb color{0, 0, 0};
+	int thickness = 1;             // [px]
+	bool dashed = false;           // dashed line (fits, references)
+	std::string label;             // legend text; empty: not in the legend
+	std::vector<double> band;      // optional half-width of a shaded band about y (same size as y)
+};
+
+enum class LegendCorner { TopLeft, TopRight, BottomLeft, BottomRight, None };
+
+// One panel. Axis limits that are NaN are taken from the data (with a small margin).
+struct Plot {
+	std::string title, xLabel, yLabel;
+	double xMin = std::numeric_limits<double>::quiet_NaN();
+	double xMax = std::numeric_limits<double>::quiet_NaN();
+	double yMin = std::numeric_limits<double>::quiet_NaN();
+	double yMax = std::numeric_limits<double>::quiet_NaN();
+	std::vector<PlotSeries> series;
+	LegendCorner legend = LegendCorner::TopLeft;
+	int fontScale = 1;             // text scale of tick labels; titles and axis labels use +1
+	bool grid = true;              // light grid lines at the major ticks
+};
+
+// "Nice" tick positions (1, 2, 5 x 10^k steps) covering [lo, hi], about `target` of them.
+std::vector<double> niceTicks(double lo, double hi, int target = 6);
+// Short tick-label text for value v when ticks are `step` apart.
+std::string tickLabel(double v, double step);
+
+// Draws `plot` into the canvas rectangle with top-left (x, y) and size w x h [px].
+void drawPlot(Canvas& canvas, int x, int y, int w, int h, const Plot& plot);
+
+// A lighter tint of c (t = 0: c, t = 1: white), for bands.
+Rgb tint(Rgb c, double t);
+
+// A palette of n distinguishable colours (a hue sweep), for many thin series.
+std::vector<Rgb> palette(int n);
+
+}  // namespace wb
+
+#endif

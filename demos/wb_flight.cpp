@@ -1,0 +1,216 @@
+// wb_flight: one plate, one flight in a uniform wind, written as a trajectory CSV, a summary JSON
+// and a plot PNG (see demos/common/flight.h for the scene and docs/validation/sweep.md).
+//
+// Exit codes: 0 success, 2 bad input or a simulation guard broken (one line on stderr naming the
+// option, its value and the accepted range), 1 anything unexpected. Outputs are written to
+// temporaries and renamed only when all three are complete: after a failure no output exists.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include "atomic_file.h"
+#include "canvas.h"
+#include "cli.h"
+#include "flight.h"
+#include "json.h"
+#include "plot.h"
+#include "windborne/errors.h"
+
+namespace {
+
+using namespace wb;
+
+// one stderr line, whatever the message holds
+std::string oneLine(std::string s)
+{
+	for (char& ch : s)
+		if (ch == '\n' || ch == '\r') ch = ' ';
+	return s;
+}
+
+const Rgb kBlue{31, 90, 180}, kRed{200, 40, 40}, kGreen{20, 140, 60}, kGrey{110, 110, 110}, kOrange{230, 120, 0};
+
+Canvas flightPlot(const FlightConfig& c, const FlightResult& r)
+{
+	const int W = 1200, H = 900;
+	Canvas cv(W, H);
+	// the flight up to the impact (the final row after the contact step is left out)
+	std::vector<double> t, x, y, ws, u, v, kt, kx;
+	for (const FlightRow& row : r.all) {
+		if (r.landed && row.t > r.flight_time) break;
+		t.push_back(row.t);
+		x.push_back(row.x_WP.x());
+		y.push_back(row.x_WP.y());
+		ws.push_back(omegaStar(row, c));
+		u.push_back(row.v_WP.x() / c.wind);
+		v.push_back(row.v_WP.y() / c.wind);
+		kt.push_back(ktStar(row.t, r, c));
+		kx.push_back(kxStar(row.x_WP.x(), r, c));
+	}
+	const int top = 34;
+	char head[256];
+	std::snprintf(head, sizeof head, "wb_flight: model %s, alpha0 = %g deg, U = %g m/s, K = %.2f, Fr_L = %.2f, D = %.2f, mode: %s%s",
+	              c.model.c_str(), c.alpha0_deg, c.wind, r.K, r.Fr_L, r.D, r.flight_mode.c_str(),
+	              r.coefficients_estimate ? "  (ESTIMATE rotating-plate coefficients)" : "");
+	cv.text(12, 10, head, {0, 0, 0}, 2);
+	const int pw = W / 2, ph = (H - top) / 2;
+
+	Plot p1;
+	p1.title = "trajectory";
+	p1.xLabel = "x [m]";
+	p1.yLabel = "y [m]";
+	p1.yMin = 0;
+	p1.series.push_back({x, y, kBlue, 2, false, "centroid", {}});
+	p1.legend = LegendCorner::TopRight;
+	drawPlot(cv, 0, top, pw, ph, p1);
+
+	Plot p2;
+	p2.title = "rotation rate";
+	p2.xLabel = "t [s]";
+	p2.yLabel = "|omega*| = |w| L / V";
+	p2.yMin = 0;
+	p2.series.push_back({t, ws, kRed, 1, false, "|omega*|", {}});
+	std::vector<double> ax{0, t.empty() ? 1.0 : t.back()}, ay{0.75, 0.75};
+	p2.series.push_back({ax, ay, kGrey, 1, true, "autorotation 0.75 (Iversen 1979)", {}});
+	p2.legend = LegendCorner::TopLeft;
+	drawPlot(cv, pw, top, pw, ph, p2);
+
+	Plot p3;
+	p3.title = "velocity";
+	p3.xLabel = "t [s]";
+	p3.yLabel = "velocity / U";
+	p3.series.push_back({t, u, kBlue, 2, false, "u/U", {}});
+	p3.series.push_back({t, v, kGreen, 2, false, "v/U", {}});
+	p3.legend = LegendCorner::BottomLeft;
+	drawPlot(cv, 0, top + ph, pw, ph, p3);
+
+	Plot p4;
+	p4.title = "dimensionless distance";
+	p4.xLabel = "Kt* = K g t / U";
+	p4.yLabel = "Kx* = K g x / U^2";
+	p4.xMin = 0;
+	const double ktEnd = kt.empty() ? 1.0 : std::max(kt.back(), 1e-3);
+	p4.xMax = ktEnd;
+	std::vector<double> ft, fl, fb, fe;
+	for (int i = 0; i <= 200; ++i) {
+		const double T = ktEnd * i / 200.0;
+		fe.push_back(eq24KxStar(T));
+		if (T <= 8.0) {
+			ft.push_back(T);
+			fl.push_back(linKxStar(T));
+			fb.push_back(kLinSigmaKx);
+		}
+	}
+	std::vector<double> te;
+	for (int i = 0; i <= 200; ++i) te.push_back(ktEnd * i / 200.0);
+	p4.series.push_back({ft, fl, kOrange, 2, false, "Lin et al. 2006 +- 0.134 (T <= 8)", fb});
+	p4.series.push_back({te, fe, kGrey, 2, true, "seed Eq 24 (CFD fit)", {}});
+	p4.series.push_back({kt, kx, kBlue, 2, false, "this flight", {}});
+	p4.legend = LegendCorner::TopLeft;
+	drawPlot(cv, pw, top + ph, pw, ph, p4);
+	return cv;
+}
+
+int run(int argc, char** argv)
+{
+	CommandLine cl("wb_flight", "Flies one plate released at rest in a uniform wind along +X until it first touches the\n"
+	                            "ground y = 0 (or --duration); writes the trajectory CSV, a summary JSON and a plot PNG.");
+	cl.option("model", "M", "force model: none, qs1, qs2, qs3d (default qs2; qs1/qs2 are planar)");
+	cl.option("alpha0", "DEG", "initial angle of attack [deg] in [-180, 180] (default 30); theta0 = -alpha0");
+	cl.option("yaw", "DEG", "yaw about world +Y after the pitch [deg] in [-180, 180] (default 0; must be 0 for qs1/qs2)");
+	cl.option("wind", "U", "uniform wind speed along +X [m/s] > 0 (default 20)");
+	cl.option("length", "L", "chord L [m] > 0 (default 1.0)");
+	cl.option("width", "W", "span W [m] > 0 (default 1.0)");
+	cl.option("thickness", "T", "thickness [m] > 0 (default 0.0254)");
+	cl.option("mass", "M", "mass [kg] > 0 (default 3.0)");
+	cl.option("air-density", "RHO", "air density [kg/m^3] > 0 (default 1.225)");
+	cl.option("height", "H", "initial centroid height [m] (default 10); plate must start clear of the ground");
+	cl.option("dt", "DT", "time step = one Bullet substep [s] (default 1e-3); must be < (pi/4) / (4 V / L), "
+	                      "V = max(U, sqrt(2 g H))");
+	cl.option("duration", "S", "longest flight [s] > 0 (default 10)");
+	cl.option("every", "N", "write every N-th step to the CSV (default 1; the final state is always written)");
+	cl.option("coefficients", "FILE", "rotating-plate coefficient table (default: the ESTIMATE defaults)");
+	cl.option("out", "FILE", "trajectory CSV (default traj.csv)");
+	cl.option("summary", "FILE", "summary JSON (default summary.json)");
+	cl.option("plot", "FILE", "plot PNG (default plot.png)");
+	if (!cl.parse(argc, argv)) {
+		std::cout << cl.usage();
+		return 0;
+	}
+
+	FlightConfig c;
+	c.model = cl.text("model", c.model);
+	c.alpha0_deg = cl.number("alpha0", c.alpha0_deg, Range::closed(-180, 180), "deg");
+	c.yaw_deg = cl.number("yaw", c.yaw_deg, Range::closed(-180, 180), "deg");
+	c.wind = cl.number("wind", c.wind, Range::positive(), "m/s");
+	c.geometry.length = cl.number("length", c.geometry.length, Range::positive(), "m");
+	c.geometry.width = cl.number("width", c.geometry.width, Range::positive(), "m");
+	c.geometry.thickness = cl.number("thickness", c.geometry.thickness, Range::positive(), "m");
+	c.mass = cl.number("mass", c.mass, Range::positive(), "kg");
+	c.air_density = cl.number("air-density", c.air_density, Range::positive(), "kg/m^3");
+	c.height = cl.number("height", c.height, Range::positive(), "m");
+	c.dt = cl.number("dt", c.dt, Range::positive(), "s");
+	c.duration = cl.number("duration", c.duration, Range::positive(), "s");
+	c.every = cl.integer("every", c.every, 1, 1000000000L);
+	c.coefficients = cl.text("coefficients", "");
+	validateFlightConfig(c);
+
+	const std::string outPath = cl.text("out", "traj.csv");
+	const std::string sumPath = cl.text("summary", "summary.json");
+	const std::string plotPath = cl.text("plot", "plot.png");
+	if (sumPath == outPath) throw InputError("--summary = '" + sumPath + "' is out of range: must differ from --out");
+	if (plotPath == outPath || plotPath == sumPath)
+		throw InputError("--plot = '" + plotPath + "' is out of range: must differ from --out and --summary");
+
+	// open the three temporaries first: an unwritable path fails before the flight
+	AtomicFile csvFile(outPath), sumFile(sumPath), pngFile(plotPath);
+	FlightResult r;
+	try {
+		r = runFlight(c);
+	} catch (const SimulationError& e) {
+		throw InputError("--dt = " + formatNumber(c.dt) + " s: the simulation stopped: " + e.what() +
+		                 " (use a smaller --dt)");
+	}
+	const std::string csv = trajectoryCsv(r);
+	const std::string json = flightSummary(c, r).dump(2);
+	const std::string png = flightPlot(c, r).encodePng();
+	csvFile.stream() << csv;
+	sumFile.stream() << json;
+	pngFile.stream().write(png.data(), static_cast<std::streamsize>(png.size()));
+	// commit all three; if a later one fails, remove the earlier ones (never a partial set)
+	csvFile.commit();
+	try {
+		sumFile.commit();
+	} catch (...) {
+		std::remove(outPath.c_str());
+		throw;
+	}
+	try {
+		pngFile.commit();
+	} catch (...) {
+		std::remove(outPath.c_str());
+		std::remove(sumPath.c_str());
+		throw;
+	}
+	std::cout << "wb_flight: " << (r.landed ? "landed" : "still flying") << " at t = " << r.flight_time << " s, x = "
+	          << (r.landed ? r.impact.x_WP.x() : r.all.back().x_WP.x()) << " m, mode " << r.flight_mode << "; wrote "
+	          << outPath << ", " << sumPath << ", " << plotPath << "\n";
+	return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	try {
+		return run(argc, argv);
+	} catch (const wb::InputError& e) {
+		std::cerr << "wb_flight: " << oneLine(e.what()) << "\n";
+		return 2;
+	} catch (const std::exception& e) {
+		std::cerr << "wb_flight: unexpected error: " << oneLine(e.what()) << "\n";
+		return 1;
+	}
+}

@@ -1,0 +1,152 @@
+// Tests of demos/common/cli.h: strict numbers, ranges, unknown options, messages.
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "cli.h"
+#include "windborne/errors.h"
+
+namespace wb {
+namespace {
+
+// the message of the InputError thrown by f, or "" if none was thrown
+template <class F>
+std::string errorOf(F f)
+{
+	try {
+		f();
+	} catch (const InputError& e) {
+		return e.what();
+	}
+	return "";
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+CommandLine demoLine()
+{
+	CommandLine cl("demo", "a demo");
+	cl.option("mass", "M", "mass [kg]");
+	cl.option("every", "N", "every N-th");
+	cl.option("model", "M", "model");
+	return cl;
+}
+
+TEST(Cli, StrictNumbersAcceptWholeFiniteDecimalsOnly)
+{
+	EXPECT_EQ(parseNumber("x", "3"), 3.0);
+	EXPECT_EQ(parseNumber("x", "-2.5e-3"), -2.5e-3);
+	EXPECT_EQ(parseNumber("x", "+1.25"), 1.25);
+	EXPECT_EQ(parseNumber("x", "0.1"), 0.1);
+	for (const char* bad : {"", " 3", "3 ", "3kg", "nan", "NaN", "inf", "-inf", "1e999", "0x10", "1,5", "--3", "e5", "."})
+		EXPECT_THROW(parseNumber("x", bad), InputError) << "'" << bad << "'";
+	const std::string msg = errorOf([] { parseNumber("mass", "3kg"); });
+	EXPECT_TRUE(contains(msg, "--mass")) << msg;
+	EXPECT_TRUE(contains(msg, "3kg")) << msg;
+}
+
+TEST(Cli, IntegersRejectFractionsAndOverflow)
+{
+	EXPECT_EQ(parseInteger("n", "42"), 42);
+	EXPECT_EQ(parseInteger("n", "-7"), -7);
+	for (const char* bad : {"", "1.0", "1e3", "12a", "99999999999999999999999", " 1"})
+		EXPECT_THROW(parseInteger("n", bad), InputError) << "'" << bad << "'";
+}
+
+TEST(Cli, RangesOpenAndClosedEnds)
+{
+	EXPECT_TRUE(Range::positive().contains(1e-300));
+	EXPECT_FALSE(Range::positive().contains(0.0));
+	EXPECT_TRUE(Range::nonNegative().contains(0.0));
+	EXPECT_TRUE(Range::closed(-180, 180).contains(-180));
+	EXPECT_TRUE(Range::closed(-180, 180).contains(180));
+	EXPECT_FALSE(Range::closed(-180, 180).contains(180.0000001));
+	EXPECT_FALSE(Range::open(0, 1).contains(1.0));
+	EXPECT_TRUE(Range::halfOpen(0, 1).contains(0.0));
+	EXPECT_FALSE(Range::any().contains(std::numeric_limits<double>::quiet_NaN()));
+	EXPECT_FALSE(Range::any().contains(std::numeric_limits<double>::infinity()));
+	EXPECT_EQ(Range::open(0, 0.5).describe("s"), "must be in (0, 0.5) s");
+	EXPECT_EQ(Range::closed(-180, 180).describe("deg"), "must be in [-180, 180] deg");
+	EXPECT_EQ(Range::positive().describe("kg"), "must be > 0 kg");
+}
+
+TEST(Cli, OutOfRangeMessageNamesOptionValueAndRange)
+{
+	const std::string msg = errorOf([] { requireInRange("mass", -1, Range::positive(), "kg"); });
+	EXPECT_EQ(msg, "--mass = -1 kg is out of range: must be > 0 kg");
+}
+
+TEST(Cli, ParsesValuesAndDefaults)
+{
+	CommandLine cl = demoLine();
+	const char* argv[] = {"demo", "--mass", "2.5", "--every=3"};
+	ASSERT_TRUE(cl.parse(4, argv));
+	EXPECT_EQ(cl.number("mass", 1.0, Range::positive(), "kg"), 2.5);
+	EXPECT_EQ(cl.integer("every", 1, 1, 100), 3);
+	EXPECT_EQ(cl.text("model", "qs2"), "qs2");  // default when absent
+	EXPECT_FALSE(cl.has("model"));
+	EXPECT_TRUE(cl.has("mass"));
+}
+
+TEST(Cli, HelpReturnsFalseAndUsageListsOptions)
+{
+	CommandLine cl = demoLine();
+	const char* argv[] = {"demo", "--help"};
+	EXPECT_FALSE(cl.parse(2, argv));
+	const std::string u = cl.usage();
+	for (const char* o : {"--mass", "--every", "--model", "--help"}) EXPECT_TRUE(contains(u, o)) << u;
+}
+
+TEST(Cli, UnknownOptionListsKnownOnes)
+{
+	CommandLine cl = demoLine();
+	const char* argv[] = {"demo", "--masss", "3"};
+	const std::string msg = errorOf([&] { cl.parse(3, argv); });
+	EXPECT_TRUE(contains(msg, "--masss")) << msg;
+	EXPECT_TRUE(contains(msg, "--mass, --every, --model")) << msg;
+}
+
+TEST(Cli, MissingRepeatedAndPositionalArgumentsAreErrors)
+{
+	{
+		CommandLine cl = demoLine();
+		const char* argv[] = {"demo", "--mass"};
+		EXPECT_TRUE(contains(errorOf([&] { cl.parse(2, argv); }), "--mass needs a value"));
+	}
+	{
+		CommandLine cl = demoLine();
+		const char* argv[] = {"demo", "--mass", "1", "--mass", "2"};
+		EXPECT_TRUE(contains(errorOf([&] { cl.parse(5, argv); }), "more than once"));
+	}
+	{
+		CommandLine cl = demoLine();
+		const char* argv[] = {"demo", "file.csv"};
+		EXPECT_TRUE(contains(errorOf([&] { cl.parse(2, argv); }), "file.csv"));
+	}
+}
+
+TEST(Cli, BadValuesNameTheOption)
+{
+	CommandLine cl = demoLine();
+	const char* argv[] = {"demo", "--mass", "nan", "--every", "0", "--model", "qs9"};
+	ASSERT_TRUE(cl.parse(7, argv));
+	std::string msg = errorOf([&] { cl.number("mass", 1.0, Range::positive(), "kg"); });
+	EXPECT_TRUE(contains(msg, "--mass") && contains(msg, "nan")) << msg;
+	msg = errorOf([&] { cl.integer("every", 1, 1, 100); });
+	EXPECT_EQ(msg, "--every = 0 is out of range: must be in [1, 100]");
+	msg = errorOf([&] { cl.choice("model", "qs2", {"qs1", "qs2"}); });
+	EXPECT_TRUE(contains(msg, "--model") && contains(msg, "qs9") && contains(msg, "qs1, qs2")) << msg;
+}
+
+TEST(Cli, FormatNumberIsShortestRoundTrip)
+{
+	EXPECT_EQ(formatNumber(0.1), "0.1");
+	EXPECT_EQ(formatNumber(1e-3), "0.001");
+	EXPECT_EQ(formatNumber(-85), "-85");
+	const double third = 1.0 / 3.0;
+	EXPECT_EQ(std::stod(formatNumber(third)), third);
+}
+
+}  // namespace
+}  // namespace wb
