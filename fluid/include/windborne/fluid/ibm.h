@@ -18,6 +18,7 @@
 #define WINDBORNE_FLUID_IBM_H
 
 #include "windborne/fluid/bodies.h"
+#include "windborne/fluid/solver.h"
 
 #include <array>
 #include <cstddef>
@@ -114,14 +115,17 @@ public:
 	std::vector<Eigen::Vector3d> markerPositions(int id) const;
 	const std::vector<Marker>& markers(int id) const;
 
-	// start of a step of length dt [s] at time t [s]; V_WG = frame velocity [m/s]
-	void beginStep(double t, double dt, const Eigen::Vector3d& V_WG);
-	// the forcing of one stage: velocities of the stage target time tStage [s] (within the
-	// step) are imposed at the markers; comps[0..dim-1] view u*, v*, (w*) and are modified
-	void force(const std::array<ComponentView, 3>& comps, double tStage, const Eigen::Vector3d& V_WG);
-	// end of the step: turns the accumulated impulse into loads, advances the body states
-	// with constant velocities to t + dt
-	void endStep(const Eigen::Vector3d& V_WG);
+	// start of a step of length dt [s] at time t [s]
+	void beginStep(double t, double dt);
+	// the forcing of one stage: the body velocities at the stage target time tStage [s] are
+	// imposed at the markers; comps[0..dim-1] view u*, v*, (w*) and are modified in place.
+	// V_WG = frame velocity at tStage [m/s]; V_mean_WG = mean frame velocity over [t, tStage]
+	// (moves the bodies in the grid: p_GB(tStage) = p_GB(t) + (v_WB - V_mean_WG)(tStage - t))
+	void force(const std::array<ComponentView, 3>& comps, double tStage, const Eigen::Vector3d& V_WG,
+	           const Eigen::Vector3d& V_mean_WG);
+	// end of the step: turns the accumulated impulse into loads and advances the body states
+	// with constant velocities to t + dt (V_mean_WG: mean frame velocity over the step)
+	void endStep(const Eigen::Vector3d& V_mean_WG);
 
 	// loads of the last completed step
 	const BodyLoads& loads(int id) const;
@@ -133,6 +137,10 @@ public:
 	// interpolated velocity of the given field at a point in grid coordinates [m/s]
 	Eigen::Vector3d interpolate(const std::array<ComponentView, 3>& comps, const Eigen::Vector3d& x_G) const;
 
+	// legacy-VTK POLYDATA of every body's markers (grid coordinates + offset_W, e.g. the frame
+	// position, to get world coordinates), with point data "body" (id) and "velocity" [m/s]
+	void writeVtk(const std::string& path, const Eigen::Vector3d& offset_W = Eigen::Vector3d::Zero()) const;
+
 	// serialisation of the body states and load accumulators for checkpoints (doubles only)
 	std::vector<double> saveState() const;
 	void loadState(const std::vector<double>& data);
@@ -143,10 +151,13 @@ private:
 		BodyDef def;
 		std::vector<Marker> markers;
 		RigidState state;         // at the start of the current step
-		RigidState previous;      // the state given by the previous update (for the internal term)
-		double previousTime = 0.0;
 		double stateTime = 0.0;
-		bool hasPrevious = false;
+		// velocity and unit angular-momentum jumps of the last update(s), not yet turned into
+		// an internal-fluid load, and the time they were spread over
+		Eigen::Vector3d pendingDv = Eigen::Vector3d::Zero();
+		Eigen::Vector3d pendingDl = Eigen::Vector3d::Zero();
+		double pendingSpan = 0.0;
+		double lastUpdateTime = 0.0;
 		double volume = 0.0;
 		Eigen::Matrix3d unitInertia_B = Eigen::Matrix3d::Zero();
 		Eigen::Vector3d impulse_W = Eigen::Vector3d::Zero();   // sum du dV over the step [m^4/s]
@@ -171,6 +182,25 @@ private:
 	bool m_inStep = false;
 	int m_stagesThisStep = 0;
 };
+
+// Views of the solver's u, v, w fields (u*, v*, w* inside the forcing hook) for the forcing:
+// node locations from grid.h, unknown ranges from the boundary types (boundary-normal faces of
+// non-periodic axes are boundary values and are never forced).
+std::array<ComponentView, 3> componentViews(Solver& solver);
+
+// An ImmersedBoundary on the solver's grid (cell sizes, box, periodic axes); params.density is
+// replaced by the SolverDef's rho.
+ImmersedBoundary makeImmersedBoundary(const Solver& solver, IbmParams params = IbmParams());
+
+// Connects ibm to solver: installs the solver's forcing hook (beginStep at stage 0, force in
+// every stage at t_end with the frame velocity there, endStep after stage 2) and the checkpoint
+// hook "ibm". ibm must outlive the solver's use of it. Returns the forcing function so a caller
+// that needs further forcing can wrap it and install its own hook instead.
+ForcingFn attachToSolver(Solver& solver, ImmersedBoundary& ibm);
+
+// The Galilean-invariant slip after a completed step: max over the body's markers of
+// |U_body - I u| on the projected velocity field [m/s].
+double projectedSlip(Solver& solver, const ImmersedBoundary& ibm, int id);
 
 }  // namespace wb::fluid
 
