@@ -1,0 +1,177 @@
+// windborne fluid: Vreman and WALE eddy viscosity (see les.h and docs/models/les.md).
+#include "windborne/fluid/les.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace wb::fluid {
+
+namespace {
+
+void requireRange(const char* name, double value, double lo, double hi)
+{
+	if (!(value >= lo && value <= hi))
+	{
+		std::ostringstream msg;
+		msg << name << " = " << value << " is out of range: must be in [" << lo << ", " << hi << "]";
+		throw InputError(msg.str());
+	}
+}
+
+}  // namespace
+
+SgsModel sgsModelFromName(const std::string& name)
+{
+	if (name == "none")
+		return SgsModel::None;
+	if (name == "vreman")
+		return SgsModel::Vreman;
+	if (name == "wale")
+		return SgsModel::Wale;
+	throw InputError("sgs model = \"" + name + "\" is not known: must be one of none, vreman, wale");
+}
+
+const char* sgsModelName(SgsModel model)
+{
+	switch (model)
+	{
+	case SgsModel::None: return "none";
+	case SgsModel::Vreman: return "vreman";
+	case SgsModel::Wale: return "wale";
+	}
+	return "?";
+}
+
+void LesDef::validate() const
+{
+	if (model != SgsModel::None && model != SgsModel::Vreman && model != SgsModel::Wale)
+		throw InputError("les.model = " + std::to_string(int(model)) + " is not a SgsModel value");
+	requireRange("les.c_vreman", c_vreman, 0.0, 1.0);
+	requireRange("les.c_wale", c_wale, 0.0, 2.0);
+}
+
+double vremanViscosity(const Gradient3& g, double dx, double dy, double dz, double c)
+{
+	// alpha_mi = du_i/dx_m = g[i][m]; beta_ij = sum_m Delta_m^2 alpha_mi alpha_mj
+	const double d2[3] = {dx * dx, dy * dy, dz * dz};
+	double beta[3][3];
+	double aa = 0.0;
+	for (int i = 0; i < 3; ++i)
+	{
+		for (int j = 0; j < 3; ++j)
+		{
+			double s = 0.0;
+			for (int m = 0; m < 3; ++m)
+				s += d2[m] * g[i][m] * g[j][m];
+			beta[i][j] = s;
+			aa += g[i][j] * g[i][j];
+		}
+	}
+	if (!(aa > 0.0))
+		return 0.0;
+	// second invariant of beta (sum of its principal 2x2 minors)
+	const double b = beta[0][0] * beta[1][1] - beta[0][1] * beta[0][1]
+		+ beta[0][0] * beta[2][2] - beta[0][2] * beta[0][2]
+		+ beta[1][1] * beta[2][2] - beta[1][2] * beta[1][2];
+	const double tr = beta[0][0] + beta[1][1] + beta[2][2];
+	// round-off floor: B/(tr beta)^2 lies in [0, 1/3]; rank-1 gradients give B = 0 exactly
+	if (!(b > 1e-12 * tr * tr))
+		return 0.0;
+	return c * std::sqrt(b / aa);
+}
+
+double waleViscosity(const Gradient3& g, double delta, double cw)
+{
+	// g2 = g g; Sd = sym(g2) - tr(g2)/3 I; S = sym(g)
+	double g2[3][3];
+	for (int i = 0; i < 3; ++i)
+		for (int j = 0; j < 3; ++j)
+			g2[i][j] = g[i][0] * g[0][j] + g[i][1] * g[1][j] + g[i][2] * g[2][j];
+	const double tr3 = (g2[0][0] + g2[1][1] + g2[2][2]) / 3.0;
+	double sdsd = 0.0, ss = 0.0;
+	for (int i = 0; i < 3; ++i)
+	{
+		for (int j = 0; j < 3; ++j)
+		{
+			const double sd = 0.5 * (g2[i][j] + g2[j][i]) - (i == j ? tr3 : 0.0);
+			const double s = 0.5 * (g[i][j] + g[j][i]);
+			sdsd += sd * sd;
+			ss += s * s;
+		}
+	}
+	const double den = std::pow(ss, 2.5) + std::pow(sdsd, 1.25);
+	if (!(den > 0.0))
+		return 0.0;
+	// Nicoud & Ducros (1999) Eq. 13
+	return cw * cw * delta * delta * std::pow(sdsd, 1.5) / den;
+}
+
+Gradient3 cellGradient(const Grid& grid, const Field& u, const Field& v, const Field& w,
+	int i, int j, int k)
+{
+	Gradient3 g{};
+	const double ix = 1.0 / grid.dx, iy = 1.0 / grid.dy;
+	const double hx = 0.25 * ix, hy = 0.25 * iy;  // (1/2 for the face average) * (1/2 dx)
+	// diagonal: exact divergence-consistent differences across the cell
+	g[0][0] = (u(i + 1, j, k) - u(i, j, k)) * ix;
+	g[1][1] = (v(i, j + 1, k) - v(i, j, k)) * iy;
+	// off-diagonal: central differences of the face values averaged to cell centres
+	g[0][1] = (u(i, j + 1, k) + u(i + 1, j + 1, k) - u(i, j - 1, k) - u(i + 1, j - 1, k)) * hy;
+	g[1][0] = (v(i + 1, j, k) + v(i + 1, j + 1, k) - v(i - 1, j, k) - v(i - 1, j + 1, k)) * hx;
+	if (grid.dim == 3)
+	{
+		const double iz = 1.0 / grid.dz, hz = 0.25 * iz;
+		g[2][2] = (w(i, j, k + 1) - w(i, j, k)) * iz;
+		g[0][2] = (u(i, j, k + 1) + u(i + 1, j, k + 1) - u(i, j, k - 1) - u(i + 1, j, k - 1)) * hz;
+		g[1][2] = (v(i, j, k + 1) + v(i, j + 1, k + 1) - v(i, j, k - 1) - v(i, j + 1, k - 1)) * hz;
+		g[2][0] = (w(i + 1, j, k) + w(i + 1, j, k + 1) - w(i - 1, j, k) - w(i - 1, j, k + 1)) * hx;
+		g[2][1] = (w(i, j + 1, k) + w(i, j + 1, k + 1) - w(i, j - 1, k) - w(i, j - 1, k + 1)) * hy;
+	}
+	return g;
+}
+
+void computeEddyViscosity(const LesDef& def, const Grid& grid, const Field& u, const Field& v,
+	const Field& w, Field& nu_t)
+{
+	const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
+	const bool is3d = grid.dim == 3;
+	const double dzV = is3d ? grid.dz : 0.0;
+	const double delta = is3d ? std::cbrt(grid.dx * grid.dy * grid.dz) : std::sqrt(grid.dx * grid.dy);
+	const SgsModel model = def.model;
+	const double cv = def.c_vreman, cw = def.c_wale;
+#pragma omp parallel for collapse(2) schedule(static)
+	for (int k = 0; k < nz; ++k)
+	{
+		for (int j = 0; j < ny; ++j)
+		{
+			for (int i = 0; i < nx; ++i)
+			{
+				double nut = 0.0;
+				if (model != SgsModel::None)
+				{
+					const Gradient3 g = cellGradient(grid, u, v, w, i, j, k);
+					nut = model == SgsModel::Vreman
+						? vremanViscosity(g, grid.dx, grid.dy, dzV, cv)
+						: waleViscosity(g, delta, cw);
+				}
+				nu_t(i, j, k) = nut;
+			}
+		}
+	}
+}
+
+EddyViscosityFn makeEddyViscosityHook(const LesDef& def)
+{
+	def.validate();
+	return [def](const Solver& solver, const StageInfo&, Field& nu_t)
+	{
+		computeEddyViscosity(def, solver.grid(), solver.u(), solver.v(), solver.w(), nu_t);
+	};
+}
+
+void attachLes(Solver& solver, const LesDef& def)
+{
+	solver.setEddyViscosity(makeEddyViscosityHook(def));
+}
+
+}  // namespace wb::fluid
