@@ -49,12 +49,15 @@ Canvas flightPlot(const FlightConfig& c, const FlightResult& r)
 		kt.push_back(ktStar(row.t, r, c));
 		kx.push_back(kxStar(row.x_WP.x(), r, c));
 	}
-	const int top = 34;
+	const int top = 50;
 	char head[256];
-	std::snprintf(head, sizeof head, "wb_flight: model %s, alpha0 = %g deg, U = %g m/s, K = %.2f, Fr_L = %.2f, D = %.2f, mode: %s%s",
-	              c.model.c_str(), c.alpha0_deg, c.wind, r.K, r.Fr_L, r.D, r.flight_mode.c_str(),
-	              r.coefficients_estimate ? "  (ESTIMATE rotating-plate coefficients)" : "");
-	cv.text(12, 10, head, {0, 0, 0}, 2);
+	std::snprintf(head, sizeof head, "wb_flight: model %s, alpha0 = %g deg, yaw = %g deg, U = %g m/s, mode: %s",
+	              c.model.c_str(), c.alpha0_deg, c.yaw_deg, c.wind, r.flight_mode.c_str());
+	cv.text(12, 8, head, {0, 0, 0}, 2);
+	std::snprintf(head, sizeof head, "K = %.3f, Fr_L = %.3f, D = %.3f, flight time %.3f s (%s); coefficients: %s%s", r.K,
+	              r.Fr_L, r.D, r.flight_time, r.landed ? "landed" : "still flying", r.coefficients_source.c_str(),
+	              r.coefficients_estimate ? " (ESTIMATE)" : "");
+	cv.text(12, 32, head, {60, 60, 60}, 1);
 	const int pw = W / 2, ph = (H - top) / 2;
 
 	Plot p1;
@@ -165,7 +168,15 @@ int run(int argc, char** argv)
 		throw InputError("--plot = '" + plotPath + "' is out of range: must differ from --out and --summary");
 
 	// open the three temporaries first: an unwritable path fails before the flight
-	AtomicFile csvFile(outPath), sumFile(sumPath), pngFile(plotPath);
+	auto open = [](const char* option, const std::string& path) {
+		try {
+			return std::make_unique<AtomicFile>(path);
+		} catch (const InputError& e) {
+			throw InputError(std::string("--") + option + " = '" + path + "': " + e.what());
+		}
+	};
+	const std::unique_ptr<AtomicFile> csvFile = open("out", outPath), sumFile = open("summary", sumPath),
+	                                  pngFile = open("plot", plotPath);
 	FlightResult r;
 	try {
 		r = runFlight(c);
@@ -176,19 +187,19 @@ int run(int argc, char** argv)
 	const std::string csv = trajectoryCsv(r);
 	const std::string json = flightSummary(c, r).dump(2);
 	const std::string png = flightPlot(c, r).encodePng();
-	csvFile.stream() << csv;
-	sumFile.stream() << json;
-	pngFile.stream().write(png.data(), static_cast<std::streamsize>(png.size()));
+	csvFile->stream() << csv;
+	sumFile->stream() << json;
+	pngFile->stream().write(png.data(), static_cast<std::streamsize>(png.size()));
 	// commit all three; if a later one fails, remove the earlier ones (never a partial set)
-	csvFile.commit();
+	csvFile->commit();
 	try {
-		sumFile.commit();
+		sumFile->commit();
 	} catch (...) {
 		std::remove(outPath.c_str());
 		throw;
 	}
 	try {
-		pngFile.commit();
+		pngFile->commit();
 	} catch (...) {
 		std::remove(outPath.c_str());
 		std::remove(sumPath.c_str());

@@ -13,6 +13,7 @@
 
 #include "cli.h"
 #include "windborne/errors.h"
+#include "windborne/flight_mode.h"
 #include "windborne/force_model.h"
 #include "windborne/wind_field.h"
 
@@ -74,10 +75,15 @@ Dimensionless dimensionlessGroups(const FlightConfig& c, double Izz)
 	        c.mass * c.geometry.length * c.geometry.length / Izz};
 }
 
-// TODO(b1): switch to the classifier of flight_mode.h when it lands
-std::string classifyFlight(const FlightConfig&, const FlightResult&)
+// the classifier of windborne/flight_mode.h over the flight up to the impact state
+FlightModeResult classifyFlight(const FlightResult& r)
 {
-	return "unclassified";
+	RotationHistory h;
+	for (const FlightRow& row : r.all) {
+		if (r.landed && row.t > r.flight_time) break;
+		h.add(row.t, row.w_WP, &row.q_WP);
+	}
+	return classifyFlightMode(h);
 }
 
 }  // namespace
@@ -273,7 +279,11 @@ FlightResult runFlight(const FlightConfig& c)
 			++n;
 		}
 	res.omega_star_mean = n > 0 ? sum / n : 0.0;
-	res.flight_mode = classifyFlight(c, res);
+	const FlightModeResult mode = classifyFlight(res);
+	res.flight_mode = flightModeName(mode.mode);
+	res.flight_mode_reason = mode.reason;
+	res.span_rotation = mode.span_angle;
+	res.reversals = mode.reversals;
 	return res;
 }
 
@@ -344,6 +354,9 @@ Json flightSummary(const FlightConfig& c, const FlightResult& r)
 		j.set("impact", Json());
 	}
 	j.set("flight_mode", Json(r.flight_mode));
+	j.set("flight_mode_reason", Json(r.flight_mode_reason));
+	j.set("span_rotation_rad", r.span_rotation);
+	j.set("reversals", Json(r.reversals));
 	j.set("omega_star_mean", r.omega_star_mean);
 	j.set("t_star", kG * r.flight_time / c.wind);
 	j.set("Kt_star_end", ktStar(r.flight_time, r, c));

@@ -74,7 +74,10 @@ struct FlightResult {
 	double flight_time = 0;        // impact time if landed, else the simulated time [s]
 	bool landed = false;
 	ImpactRecord impact;
-	std::string flight_mode;       // the classifier's verdict
+	std::string flight_mode;       // the classifier's verdict (windborne/flight_mode.h)
+	std::string flight_mode_reason;
+	double span_rotation = 0;      // net rotation about the span axis [rad]
+	int reversals = 0;             // rotation reversals the classifier counted
 	double omega_star_mean = 0;    // mean |omega*| over the last third of the flight [-]
 	std::string model;
 	std::string coefficients_source;
