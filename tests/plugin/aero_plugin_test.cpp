@@ -6,7 +6,10 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
+
+#include <LinearMath/btIDebugDraw.h>
 
 #include "windborne/aero_plugin.h"
 #include "windborne/errors.h"
@@ -414,6 +417,37 @@ TEST(AeroPlugin, DefinitionAndIndexValidation)
 	plugin.removeBody(p.body());
 	EXPECT_EQ(p.body()->getFlags() & 14, BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
 	EXPECT_EQ(plugin.bodyCount(), 0);
+}
+
+
+// debugDraw draws the last aerodynamic force from the centroid, the weight m g as one chord length.
+class LineRecorder : public btIDebugDraw {
+public:
+	void drawLine(const btVector3& from, const btVector3& to, const btVector3&) override
+	{
+		lines.push_back({from, to});
+	}
+	void drawContactPoint(const btVector3&, const btVector3&, btScalar, int, const btVector3&) override {}
+	void reportErrorWarning(const char*) override {}
+	void draw3dText(const btVector3&, const char*) override {}
+	void setDebugMode(int m) override { mode = m; }
+	int getDebugMode() const override { return mode; }
+	std::vector<std::pair<btVector3, btVector3>> lines;
+	int mode = DBG_DrawWireframe;
+};
+
+TEST(AeroPlugin, DebugDrawShowsForceArrow)
+{
+	ConstantLoadModel model(btVector3(0, 3 * 9.81, 0));  // the weight of the 3 kg plate, upward
+	WorldTestContext ctx(&model, nullptr, noGround());
+	Plate& p = ctx.addPlate(plateAt(btVector3(1, 10, 2)));
+	ctx.step(1.0 / 240);
+	LineRecorder rec;
+	ctx.plugin().debugDraw(&rec);
+	ASSERT_GE(rec.lines.size(), 1u);
+	const btVector3 x = p.body()->getCenterOfMassPosition();
+	EXPECT_LT((rec.lines[0].first - x).length(), 1e-12);
+	EXPECT_LT((rec.lines[0].second - (x + btVector3(0, 1.0, 0))).length(), 1e-12);  // one chord, 1 m
 }
 
 }  // namespace
