@@ -40,6 +40,9 @@ struct GridDef
 	double lx = 1.0, ly = 1.0, lz = 1.0;  // box size (m), > 0; in 2D lz is the span used for
 	                                      // volumes and forces per unit depth (default 1 m)
 	Vec3 origin_F{0.0, 0.0, 0.0};   // lower corner of the box in frame coordinates (m)
+	// grid stretching ratio per axis (x, y, z): only 1 (uniform spacing) is supported; anything
+	// else is an InputError (the FFT Poisson solve needs uniform spacing)
+	Vec3 stretch{1.0, 1.0, 1.0};
 };
 
 // Index arithmetic shared by every field. Cheap to copy.
@@ -78,7 +81,9 @@ public:
 };
 
 // One scalar field on the grid (cell- or face-centred, see the layout above). Unchecked access in
-// operator() for hot loops; at() checks the range (tests, tools).
+// operator() for hot loops; at() checks the range (tests, tools). The solver swaps the storage of
+// u, v, w between RK stages (the Field objects stay the same): take data() afresh in every hook
+// call instead of caching the pointer.
 class Field
 {
 public:

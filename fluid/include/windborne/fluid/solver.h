@@ -252,8 +252,15 @@ public:
 	struct Impl;  // private implementation (FFT plans, work arrays)
 
 private:
-	void checkState(double dt);
+	void scanState(const char* when);          // sigma, max nu_t, NaN / blow-up guard
 	void writeAutoCheckpoint();
+	void runStage(int k, double t0, double dt);
+	void evaluateInflow(double t);
+	void advanceOutflow(double alphaDt, const Vec3& dV);
+	void correctOutflowFlux();
+	void fillVelocityGhosts(double t);
+	void fillScalarGhosts(Field& f);
+	void project(double alphaDt, bool updatePressure);
 
 	SolverDef m_def;
 	Grid m_grid;

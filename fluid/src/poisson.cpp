@@ -1,0 +1,143 @@
+// windborne fluid: FFT Poisson solver (fluid-benchmarks.md section E: the CaNS route).
+#include "poisson.h"
+
+#include "windborne/fluid/errors.h"
+
+#include <fftw3.h>
+#include <omp.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <mutex>
+
+namespace wb::fluid {
+
+namespace {
+
+std::mutex& planMutex()
+{
+	static std::mutex m;
+	return m;
+}
+
+void initThreads()
+{
+	static bool done = false;
+	if (!done)
+	{
+		fftw_make_planner_thread_safe();
+		if (fftw_init_threads() == 0)
+			throw SolverError("fftw_init_threads failed");
+		done = true;
+	}
+}
+
+}  // namespace
+
+Poisson::Poisson(int dim, const int n[3], const double h[3], const bool periodic[3], int threads, bool measure)
+	: m_dim(dim)
+{
+	for (int a = 0; a < 3; ++a)
+		m_n[a] = n[a];
+	m_size = std::size_t(n[0]) * n[1] * n[2];
+	// eigenvalues of the 1D second-difference operator, per axis
+	m_norm = 1.0;
+	for (int a = 0; a < dim; ++a)
+	{
+		m_lam[a].resize(n[a]);
+		const double pi = 3.14159265358979323846;
+		for (int l = 0; l < n[a]; ++l)
+		{
+			double s;
+			if (periodic[a])
+			{
+				// R2HC: index l holds frequency l (l <= n/2) or n - l (imaginary parts)
+				const int f = l <= n[a] / 2 ? l : n[a] - l;
+				s = std::sin(pi * f / n[a]);
+			}
+			else
+				s = std::sin(pi * l / (2.0 * n[a]));
+			m_lam[a][l] = -4.0 * s * s / (h[a] * h[a]);
+		}
+		m_norm *= periodic[a] ? double(n[a]) : 2.0 * n[a];
+	}
+	if (dim == 2)
+		m_lam[2].assign(1, 0.0);
+
+	std::lock_guard<std::mutex> lock(planMutex());
+	initThreads();
+	m_buf = static_cast<double*>(fftw_malloc(sizeof(double) * m_size));
+	int dims[3];
+	fftw_r2r_kind kf[3], kb[3];
+	// row-major: slowest axis first
+	for (int r = 0; r < dim; ++r)
+	{
+		const int a = dim - 1 - r;
+		dims[r] = n[a];
+		kf[r] = periodic[a] ? FFTW_R2HC : FFTW_REDFT10;
+		kb[r] = periodic[a] ? FFTW_HC2R : FFTW_REDFT01;
+	}
+	fftw_plan_with_nthreads(threads);
+	const unsigned flags = measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+	m_fwd = fftw_plan_r2r(dim, dims, m_buf, m_buf, kf, flags);
+	m_bwd = fftw_plan_r2r(dim, dims, m_buf, m_buf, kb, flags);
+	if (!m_fwd || !m_bwd)
+		throw SolverError("FFTW could not plan the Poisson transforms");
+	for (std::size_t q = 0; q < m_size; ++q)
+		m_buf[q] = 0.0;
+}
+
+Poisson::~Poisson()
+{
+	std::lock_guard<std::mutex> lock(planMutex());
+	if (m_fwd)
+		fftw_destroy_plan(static_cast<fftw_plan>(m_fwd));
+	if (m_bwd)
+		fftw_destroy_plan(static_cast<fftw_plan>(m_bwd));
+	if (m_buf)
+		fftw_free(m_buf);
+}
+
+void Poisson::solve()
+{
+	fftw_execute(static_cast<fftw_plan>(m_fwd));
+	const int nx = m_n[0], ny = m_n[1], nz = m_n[2];
+	const double* lx = m_lam[0].data();
+	const double* ly = m_lam[1].data();
+	const double* lz = m_lam[2].data();
+	const double inv = 1.0 / m_norm;
+	double* b = m_buf;
+	// divide by the eigenvalue; the zero mode (constant) is set to 0
+#pragma omp parallel for collapse(2) schedule(static)
+	for (int k = 0; k < nz; ++k)
+		for (int j = 0; j < ny; ++j)
+		{
+			double* row = b + (std::size_t(k) * ny + j) * nx;
+			const double lyz = ly[j] + lz[k];
+			for (int i = 0; i < nx; ++i)
+			{
+				const double lam = lx[i] + lyz;
+				row[i] = lam != 0.0 ? row[i] * inv / lam : 0.0;
+			}
+		}
+	fftw_execute(static_cast<fftw_plan>(m_bwd));
+}
+
+std::string Poisson::exportWisdom()
+{
+	std::lock_guard<std::mutex> lock(planMutex());
+	char* w = fftw_export_wisdom_to_string();
+	std::string s = w ? w : "";
+	std::free(w);
+	return s;
+}
+
+void Poisson::importWisdom(const std::string& wisdom)
+{
+	if (wisdom.empty())
+		return;
+	std::lock_guard<std::mutex> lock(planMutex());
+	fftw_import_wisdom_from_string(wisdom.c_str());
+}
+
+}  // namespace wb::fluid

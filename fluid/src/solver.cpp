@@ -1,0 +1,202 @@
+// windborne fluid: the staggered-grid incompressible solver (docs/fluid-design.md).
+#include "windborne/fluid/solver.h"
+
+#include "poisson.h"
+#include "solver_impl.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace wb::fluid {
+
+namespace {
+
+constexpr double kViscousLimit = 0.4125;  // 1.65 / 4, CaNS's viscous bound for RK3
+
+const char* faceName(int f)
+{
+	static const char* names[6] = {"XMin", "XMax", "YMin", "YMax", "ZMin", "ZMax"};
+	return names[f];
+}
+
+}  // namespace
+
+Solver::Solver(const SolverDef& def) : m_def(def), m_grid(def.grid), m_impl(std::make_unique<Impl>())
+{
+	const Grid& g = m_grid;
+	auto bad = [](const std::string& s) { throw InputError(s); };
+	auto num = [](double x) { std::ostringstream os; os << x; return os.str(); };
+	if (!(std::isfinite(def.nu) && def.nu >= 0.0))
+		bad("nu = " + num(def.nu) + " m^2/s is out of range: must be finite and >= 0");
+	if (!(std::isfinite(def.rho) && def.rho > 0.0))
+		bad("rho = " + num(def.rho) + " kg/m^3 is out of range: must be finite and > 0");
+	if (!(std::isfinite(def.cfl_max) && def.cfl_max > 0.0 && def.cfl_max <= std::sqrt(3.0) + 1e-12))
+		bad("cfl_max = " + num(def.cfl_max) + " is out of range: must be in (0, sqrt(3) = 1.732]");
+	if (!(std::isfinite(def.cfl) && def.cfl > 0.0 && def.cfl <= def.cfl_max))
+		bad("cfl = " + num(def.cfl) + " is out of range: must be in (0, cfl_max = " + num(def.cfl_max) + "]");
+	if (!(std::isfinite(def.viscous_number) && def.viscous_number > 0.0 && def.viscous_number <= kViscousLimit))
+		bad("viscous_number = " + num(def.viscous_number) + " is out of range: must be in (0, 0.4125]");
+	if (!(def.dt_max > 0.0))
+		bad("dt_max = " + num(def.dt_max) + " s is out of range: must be > 0 s");
+	if (def.threads < 0)
+		bad("threads = " + std::to_string(def.threads) + " is out of range: must be >= 0 (0 = all)");
+	if (def.checkpoint_every < 0)
+		bad("checkpoint_every = " + std::to_string(def.checkpoint_every) + " is out of range: must be >= 0");
+	if (def.checkpoint_every > 0 && def.checkpoint_path.empty())
+		bad("checkpoint_path is empty: required when checkpoint_every = " + std::to_string(def.checkpoint_every) + " > 0");
+	if (!(def.blowup_velocity >= 0.0))
+		bad("blowup_velocity = " + num(def.blowup_velocity) + " m/s is out of range: must be >= 0 (0 = automatic)");
+	if (def.advection == Advection::Quick)
+		bad("advection = Quick is not available in this build: use Advection::Central");
+
+	// boundary conditions
+	const int naxes = g.dim;
+	double speedScale = 1.0;
+	bool hasInflow = false;
+	for (int a = 0; a < naxes; ++a)
+	{
+		const BcType lo = def.bc[2 * a].type, hi = def.bc[2 * a + 1].type;
+		if ((lo == BcType::Periodic) != (hi == BcType::Periodic))
+			bad(std::string("bc[") + faceName(2 * a) + "/" + faceName(2 * a + 1)
+				+ "]: periodic faces come in pairs; both faces of an axis must be Periodic or neither");
+		m_impl->periodic[a] = lo == BcType::Periodic;
+		for (int s = 0; s < 2; ++s)
+		{
+			const BoundaryDef& b = def.bc[2 * a + s];
+			if (b.type == BcType::Inflow)
+				hasInflow = true;
+			if (b.type == BcType::Outflow)
+			{
+				m_impl->hasOutflow = true;
+				if (!(std::isfinite(b.convective_velocity) && b.convective_velocity >= 0.0))
+					bad(std::string("bc[") + faceName(2 * a + s) + "].convective_velocity = " + num(b.convective_velocity)
+						+ " m/s is out of range: must be >= 0 (0 = automatic)");
+			}
+			for (double x : {b.wall_velocity_W.x, b.wall_velocity_W.y, b.wall_velocity_W.z,
+				b.inflow_velocity_W.x, b.inflow_velocity_W.y, b.inflow_velocity_W.z})
+			{
+				if (!std::isfinite(x))
+					bad(std::string("bc[") + faceName(2 * a + s) + "] velocity is not finite: must be finite m/s");
+				speedScale = std::max(speedScale, std::fabs(x));
+			}
+		}
+	}
+	if (hasInflow && !m_impl->hasOutflow)
+		bad("bc: an Inflow face needs an Outflow face (the Neumann pressure problem needs zero net flux)");
+	m_blowup = def.blowup_velocity;
+	if (m_blowup == 0.0)
+		m_blowup = 1000.0 * speedScale;
+
+	m_threads = def.threads > 0 ? def.threads : omp_get_max_threads();
+	m_framePos_W = def.frame_position_W;
+	m_frameConst = def.frame;
+	m_frameT0 = 0.0;
+
+	m_u = Field(g);
+	m_v = Field(g);
+	m_w = Field(g);
+	m_p = Field(g);
+	m_nuT = Field(g);
+	if (def.body_force)
+	{
+		m_fx = Field(g);
+		m_fy = Field(g);
+		m_fz = Field(g);
+	}
+	Impl& I = *m_impl;
+	I.ru = Field(g); I.rv = Field(g); I.rw = Field(g);
+	I.qu = Field(g); I.qv = Field(g); I.qw = Field(g);
+	I.su = Field(g); I.sv = Field(g); I.sw = Field(g);
+	if (g.dim == 2)
+	{
+		I.rw = Field(); I.qw = Field(); I.sw = Field();
+	}
+
+	// face planes
+	const int n[3] = {g.nx, g.ny, g.nz};
+	for (int f = 0; f < 2 * naxes; ++f)
+	{
+		const int a = f / 2;
+		const int t1 = a == 0 ? 1 : 0, t2 = a == 2 ? 1 : 2;
+		I.n1[f] = n[t1];
+		I.n2[f] = g.dim == 3 ? n[t2] : 1;
+		const std::size_t np = std::size_t(I.n1[f]) * I.n2[f];
+		I.bn[f].assign(np, 0.0);
+		I.bt1[f].assign(np, 0.0);
+		I.bt2[f].assign(np, 0.0);
+		I.planeC1[f].resize(I.n1[f]);
+		I.planeC2[f].resize(I.n2[f]);
+		for (int q = 0; q < I.n1[f]; ++q)
+			I.planeC1[f][q] = t1 == 0 ? g.xc(q) : g.yc(q);
+		for (int q = 0; q < I.n2[f]; ++q)
+			I.planeC2[f][q] = g.dim == 3 ? (t2 == 1 ? g.yc(q) : g.zc(q)) : g.zc(0);
+		if (def.bc[f].type == BcType::Inflow)
+		{
+			I.wun[f].assign(np, 0.0);
+			I.wut1[f].assign(np, 0.0);
+			I.wut2[f].assign(np, 0.0);
+		}
+	}
+
+	const double h[3] = {g.dx, g.dy, g.dz};
+	I.poisson = std::make_unique<Poisson>(g.dim, n, h, I.periodic, m_threads, def.fft_measure);
+	applyBoundaryConditions(0.0);
+}
+
+Solver::~Solver() = default;
+
+Field& Solver::fx()
+{
+	if (!m_def.body_force)
+		throw InputError("fx(): body forces are off: set SolverDef::body_force = true");
+	return m_fx;
+}
+Field& Solver::fy()
+{
+	if (!m_def.body_force)
+		throw InputError("fy(): body forces are off: set SolverDef::body_force = true");
+	return m_fy;
+}
+Field& Solver::fz()
+{
+	if (!m_def.body_force)
+		throw InputError("fz(): body forces are off: set SolverDef::body_force = true");
+	return m_fz;
+}
+
+void Solver::setEddyViscosity(EddyViscosityFn fn) { m_eddyFn = std::move(fn); }
+void Solver::setForcing(ForcingFn fn) { m_forcingFn = std::move(fn); }
+void Solver::setPostStep(PostStepFn fn) { m_postStepFn = std::move(fn); }
+void Solver::addCheckpointHook(CheckpointHook hook)
+{
+	for (const auto& h : m_ckptHooks)
+		if (h.name == hook.name)
+			throw InputError("checkpoint hook name '" + hook.name + "' is already registered: names must be unique");
+	m_ckptHooks.push_back(std::move(hook));
+}
+
+// --- frame ---------------------------------------------------------------------------------------
+
+void Solver::setFrameMotion(const FrameMotion& motion)
+{
+	m_frameFn = nullptr;
+	m_frameConst = motion;
+	m_frameT0 = m_time;
+}
+
+void Solver::setFrameMotion(FrameMotionFn fn) { m_frameFn = std::move(fn); }
+
+FrameMotion Solver::frameMotion(double t) const
+{
+	if (m_frameFn)
+		return m_frameFn(t);
+	FrameMotion m = m_frameConst;
+	m.velocity_W = m_frameConst.velocity_W + (t - m_frameT0) * m_frameConst.acceleration_W;
+	return m;
+}
+
+}  // namespace wb::fluid

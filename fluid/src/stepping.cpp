@@ -1,0 +1,535 @@
+// windborne fluid: RK3 stages, predictor kernels, projection, dt control and guards
+// (docs/fluid-design.md sections 3 and 4).
+#include "windborne/fluid/solver.h"
+
+#include "solver_impl.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace wb::fluid {
+
+namespace {
+
+constexpr double kGamma[3] = {8.0 / 15.0, 5.0 / 12.0, 3.0 / 4.0};
+constexpr double kRho[3] = {0.0, -17.0 / 60.0, -5.0 / 12.0};
+constexpr double kC[4] = {0.0, 8.0 / 15.0, 2.0 / 3.0, 1.0};
+constexpr double kViscousLimit = 0.4125;
+
+// everything a predictor kernel reads
+struct KernelArgs
+{
+	const double *U, *V, *W, *P, *N, *Qu, *Qv, *Qw, *Fx, *Fy, *Fz;
+	double *Ru, *Rv, *Rw, *Su, *Sv, *Sw;
+	std::ptrdiff_t sy, sz;
+	int nx, ny, nz, dim;
+	int iu0, jv0, kw0;  // first unknown face index of u, v, w along their own axis
+	double idx, idy, idz, nu;
+	double dt, gamma, rho, adt;
+	double dVx, dVy, dVz;
+	std::ptrdiff_t origin;  // flat index of (0, 0, 0)
+};
+
+// R = -div(u u) + viscous; S = u + dt (gamma R + rho Q) + adt (-grad p + f) - dV
+template <bool First, bool VarNu, bool Force, bool ThreeD>
+void predictor(const KernelArgs& A)
+{
+	const std::ptrdiff_t sy = A.sy, sz = ThreeD ? A.sz : 0;
+	const double idx = A.idx, idy = A.idy, idz = A.idz, nu = A.nu;
+	const double idx2 = idx * idx, idy2 = idy * idy, idz2 = idz * idz;
+	const double dt = A.dt, gm = A.gamma, rh = A.rho, adt = A.adt;
+	const int nx = A.nx, ny = A.ny, nz = A.nz;
+#pragma omp parallel for collapse(2) schedule(static)
+	for (int k = 0; k < nz; ++k)
+		for (int j = 0; j < ny; ++j)
+		{
+			const std::ptrdiff_t row = A.origin + j * sy + k * A.sz;
+			const double* __restrict U = A.U + row;
+			const double* __restrict V = A.V + row;
+			const double* __restrict W = A.W + row;
+			const double* __restrict P = A.P + row;
+			const double* __restrict N = A.N + row;
+			// u on x-faces
+			{
+				const double* __restrict Q = A.Qu + row;
+				double* __restrict R = A.Ru + row;
+				double* __restrict S = A.Su + row;
+				const double* __restrict F = Force ? A.Fx + row : nullptr;
+				for (int i = A.iu0; i < nx; ++i)
+				{
+					const double uE = 0.5 * (U[i] + U[i + 1]), uW = 0.5 * (U[i - 1] + U[i]);
+					const double vN = 0.5 * (V[i + sy] + V[i + sy - 1]), vS = 0.5 * (V[i] + V[i - 1]);
+					const double uN = 0.5 * (U[i] + U[i + sy]), uS = 0.5 * (U[i - sy] + U[i]);
+					double adv = (uE * uE - uW * uW) * idx + (vN * uN - vS * uS) * idy;
+					double visc;
+					if (ThreeD)
+					{
+						const double wT = 0.5 * (W[i + sz] + W[i + sz - 1]), wB = 0.5 * (W[i] + W[i - 1]);
+						const double uT = 0.5 * (U[i] + U[i + sz]), uB = 0.5 * (U[i - sz] + U[i]);
+						adv += (wT * uT - wB * uB) * idz;
+					}
+					if (!VarNu)
+					{
+						visc = nu * ((U[i + 1] - 2.0 * U[i] + U[i - 1]) * idx2 + (U[i + sy] - 2.0 * U[i] + U[i - sy]) * idy2);
+						if (ThreeD)
+							visc += nu * (U[i + sz] - 2.0 * U[i] + U[i - sz]) * idz2;
+					}
+					else
+					{
+						const double tE = 2.0 * (nu + N[i]) * (U[i + 1] - U[i]) * idx;
+						const double tW = 2.0 * (nu + N[i - 1]) * (U[i] - U[i - 1]) * idx;
+						const double nN = nu + 0.25 * (N[i - 1] + N[i] + N[i - 1 + sy] + N[i + sy]);
+						const double nS = nu + 0.25 * (N[i - 1] + N[i] + N[i - 1 - sy] + N[i - sy]);
+						const double tN = nN * ((U[i + sy] - U[i]) * idy + (V[i + sy] - V[i + sy - 1]) * idx);
+						const double tS = nS * ((U[i] - U[i - sy]) * idy + (V[i] - V[i - 1]) * idx);
+						visc = (tE - tW) * idx + (tN - tS) * idy;
+						if (ThreeD)
+						{
+							const double nT = nu + 0.25 * (N[i - 1] + N[i] + N[i - 1 + sz] + N[i + sz]);
+							const double nB = nu + 0.25 * (N[i - 1] + N[i] + N[i - 1 - sz] + N[i - sz]);
+							const double tT = nT * ((U[i + sz] - U[i]) * idz + (W[i + sz] - W[i + sz - 1]) * idx);
+							const double tB = nB * ((U[i] - U[i - sz]) * idz + (W[i] - W[i - 1]) * idx);
+							visc += (tT - tB) * idz;
+						}
+					}
+					const double r = visc - adv;
+					R[i] = r;
+					double s = U[i] + dt * (First ? gm * r : gm * r + rh * Q[i]) - adt * (P[i] - P[i - 1]) * idx - A.dVx;
+					if (Force)
+						s += adt * F[i];
+					S[i] = s;
+				}
+			}
+			// v on y-faces
+			if (j >= A.jv0)
+			{
+				const double* __restrict Q = A.Qv + row;
+				double* __restrict R = A.Rv + row;
+				double* __restrict S = A.Sv + row;
+				const double* __restrict F = Force ? A.Fy + row : nullptr;
+				for (int i = 0; i < nx; ++i)
+				{
+					const double uE = 0.5 * (U[i + 1] + U[i + 1 - sy]), uW = 0.5 * (U[i] + U[i - sy]);
+					const double vE = 0.5 * (V[i] + V[i + 1]), vW = 0.5 * (V[i - 1] + V[i]);
+					const double vN = 0.5 * (V[i] + V[i + sy]), vS = 0.5 * (V[i - sy] + V[i]);
+					double adv = (uE * vE - uW * vW) * idx + (vN * vN - vS * vS) * idy;
+					double visc;
+					if (ThreeD)
+					{
+						const double wT = 0.5 * (W[i + sz] + W[i + sz - sy]), wB = 0.5 * (W[i] + W[i - sy]);
+						const double vT = 0.5 * (V[i] + V[i + sz]), vB = 0.5 * (V[i - sz] + V[i]);
+						adv += (wT * vT - wB * vB) * idz;
+					}
+					if (!VarNu)
+					{
+						visc = nu * ((V[i + 1] - 2.0 * V[i] + V[i - 1]) * idx2 + (V[i + sy] - 2.0 * V[i] + V[i - sy]) * idy2);
+						if (ThreeD)
+							visc += nu * (V[i + sz] - 2.0 * V[i] + V[i - sz]) * idz2;
+					}
+					else
+					{
+						const double tN = 2.0 * (nu + N[i]) * (V[i + sy] - V[i]) * idy;
+						const double tS = 2.0 * (nu + N[i - sy]) * (V[i] - V[i - sy]) * idy;
+						const double nE = nu + 0.25 * (N[i] + N[i - sy] + N[i + 1] + N[i + 1 - sy]);
+						const double nW = nu + 0.25 * (N[i] + N[i - sy] + N[i - 1] + N[i - 1 - sy]);
+						const double tE = nE * ((V[i + 1] - V[i]) * idx + (U[i + 1] - U[i + 1 - sy]) * idy);
+						const double tW = nW * ((V[i] - V[i - 1]) * idx + (U[i] - U[i - sy]) * idy);
+						visc = (tE - tW) * idx + (tN - tS) * idy;
+						if (ThreeD)
+						{
+							const double nT = nu + 0.25 * (N[i] + N[i - sy] + N[i + sz] + N[i + sz - sy]);
+							const double nB = nu + 0.25 * (N[i] + N[i - sy] + N[i - sz] + N[i - sz - sy]);
+							const double tT = nT * ((V[i + sz] - V[i]) * idz + (W[i + sz] - W[i + sz - sy]) * idy);
+							const double tB = nB * ((V[i] - V[i - sz]) * idz + (W[i] - W[i - sy]) * idy);
+							visc += (tT - tB) * idz;
+						}
+					}
+					const double r = visc - adv;
+					R[i] = r;
+					double s = V[i] + dt * (First ? gm * r : gm * r + rh * Q[i]) - adt * (P[i] - P[i - sy]) * idy - A.dVy;
+					if (Force)
+						s += adt * F[i];
+					S[i] = s;
+				}
+			}
+			// w on z-faces
+			if (ThreeD && k >= A.kw0)
+			{
+				const double* __restrict Q = A.Qw + row;
+				double* __restrict R = A.Rw + row;
+				double* __restrict S = A.Sw + row;
+				const double* __restrict F = Force ? A.Fz + row : nullptr;
+				for (int i = 0; i < nx; ++i)
+				{
+					const double uE = 0.5 * (U[i + 1] + U[i + 1 - sz]), uW = 0.5 * (U[i] + U[i - sz]);
+					const double wE = 0.5 * (W[i] + W[i + 1]), wW = 0.5 * (W[i - 1] + W[i]);
+					const double vN = 0.5 * (V[i + sy] + V[i + sy - sz]), vS = 0.5 * (V[i] + V[i - sz]);
+					const double wN = 0.5 * (W[i] + W[i + sy]), wS = 0.5 * (W[i - sy] + W[i]);
+					const double wT = 0.5 * (W[i] + W[i + sz]), wB = 0.5 * (W[i - sz] + W[i]);
+					const double adv = (uE * wE - uW * wW) * idx + (vN * wN - vS * wS) * idy + (wT * wT - wB * wB) * idz;
+					double visc;
+					if (!VarNu)
+						visc = nu * ((W[i + 1] - 2.0 * W[i] + W[i - 1]) * idx2 + (W[i + sy] - 2.0 * W[i] + W[i - sy]) * idy2
+							+ (W[i + sz] - 2.0 * W[i] + W[i - sz]) * idz2);
+					else
+					{
+						const double tT = 2.0 * (nu + N[i]) * (W[i + sz] - W[i]) * idz;
+						const double tB = 2.0 * (nu + N[i - sz]) * (W[i] - W[i - sz]) * idz;
+						const double nE = nu + 0.25 * (N[i] + N[i - sz] + N[i + 1] + N[i + 1 - sz]);
+						const double nW = nu + 0.25 * (N[i] + N[i - sz] + N[i - 1] + N[i - 1 - sz]);
+						const double tE = nE * ((W[i + 1] - W[i]) * idx + (U[i + 1] - U[i + 1 - sz]) * idz);
+						const double tW = nW * ((W[i] - W[i - 1]) * idx + (U[i] - U[i - sz]) * idz);
+						const double nN = nu + 0.25 * (N[i] + N[i - sz] + N[i + sy] + N[i + sy - sz]);
+						const double nS = nu + 0.25 * (N[i] + N[i - sz] + N[i - sy] + N[i - sy - sz]);
+						const double tN = nN * ((W[i + sy] - W[i]) * idy + (V[i + sy] - V[i + sy - sz]) * idz);
+						const double tS = nS * ((W[i] - W[i - sy]) * idy + (V[i] - V[i - sz]) * idz);
+						visc = (tE - tW) * idx + (tN - tS) * idy + (tT - tB) * idz;
+					}
+					const double r = visc - adv;
+					R[i] = r;
+					double s = W[i] + dt * (First ? gm * r : gm * r + rh * Q[i]) - adt * (P[i] - P[i - sz]) * idz - A.dVz;
+					if (Force)
+						s += adt * F[i];
+					S[i] = s;
+				}
+			}
+		}
+}
+
+template <bool First, bool VarNu, bool Force>
+void predictorDim(const KernelArgs& A)
+{
+	if (A.dim == 3)
+		predictor<First, VarNu, Force, true>(A);
+	else
+		predictor<First, VarNu, Force, false>(A);
+}
+
+template <bool First, bool VarNu>
+void predictorForce(const KernelArgs& A, bool force)
+{
+	if (force)
+		predictorDim<First, VarNu, true>(A);
+	else
+		predictorDim<First, VarNu, false>(A);
+}
+
+void runPredictor(const KernelArgs& A, bool first, bool varNu, bool force)
+{
+	if (first)
+		varNu ? predictorForce<true, true>(A, force) : predictorForce<true, false>(A, force);
+	else
+		varNu ? predictorForce<false, true>(A, force) : predictorForce<false, false>(A, force);
+}
+
+std::string fmt(double x)
+{
+	std::ostringstream os;
+	os.precision(6);
+	os << x;
+	return os.str();
+}
+
+}  // namespace
+
+// --- projection --------------------------------------------------------------------------------
+
+// Solves lap(phi) = div(u)/alpha_dt, u -= alpha_dt grad(phi), p += phi (updatePressure).
+void Solver::project(double alphaDt, bool updatePressure)
+{
+	const Grid& g = m_grid;
+	Impl& I = *m_impl;
+	const int nx = g.nx, ny = g.ny, nz = g.nz;
+	const std::ptrdiff_t sy = g.sy, sz = g.sz, o = g.idx(0, 0, 0);
+	const double idx = 1.0 / g.dx, idy = 1.0 / g.dy, idz = 1.0 / g.dz;
+	const bool threeD = g.dim == 3;
+	double* B = I.poisson->buffer();
+	const double* U = m_u.data() + o;
+	const double* V = m_v.data() + o;
+	const double* W = m_w.data() + o;
+	const double ia = 1.0 / alphaDt;
+#pragma omp parallel for collapse(2) schedule(static)
+	for (int k = 0; k < nz; ++k)
+		for (int j = 0; j < ny; ++j)
+		{
+			const std::ptrdiff_t r = j * sy + k * sz;
+			double* b = B + (std::size_t(k) * ny + j) * nx;
+			for (int i = 0; i < nx; ++i)
+			{
+				const std::ptrdiff_t c = r + i;
+				double d = (U[c + 1] - U[c]) * idx + (V[c + sy] - V[c]) * idy;
+				if (threeD)
+					d += (W[c + sz] - W[c]) * idz;
+				b[i] = d * ia;
+			}
+		}
+	I.poisson->solve();
+	double* Uw = m_u.data() + o;
+	double* Vw = m_v.data() + o;
+	double* Ww = m_w.data() + o;
+	double* Pw = m_p.data() + o;
+	const int iu0 = I.periodic[0] ? 0 : 1, jv0 = I.periodic[1] ? 0 : 1, kw0 = I.periodic[2] ? 0 : 1;
+#pragma omp parallel for collapse(2) schedule(static)
+	for (int k = 0; k < nz; ++k)
+		for (int j = 0; j < ny; ++j)
+		{
+			const std::ptrdiff_t r = j * sy + k * sz;
+			const double* ph = B + (std::size_t(k) * ny + j) * nx;
+			if (updatePressure)
+				for (int i = 0; i < nx; ++i)
+					Pw[r + i] += ph[i];
+			for (int i = iu0; i < nx; ++i)
+			{
+				const int im = i == 0 ? nx - 1 : i - 1;
+				Uw[r + i] -= alphaDt * (ph[i] - ph[im]) * idx;
+			}
+			if (j >= jv0)
+			{
+				const int jm = j == 0 ? ny - 1 : j - 1;
+				const double* phS = B + (std::size_t(k) * ny + jm) * nx;
+				for (int i = 0; i < nx; ++i)
+					Vw[r + i] -= alphaDt * (ph[i] - phS[i]) * idy;
+			}
+			if (threeD && k >= kw0)
+			{
+				const int km = k == 0 ? nz - 1 : k - 1;
+				const double* phB = B + (std::size_t(km) * ny + j) * nx;
+				for (int i = 0; i < nx; ++i)
+					Ww[r + i] -= alphaDt * (ph[i] - phB[i]) * idz;
+			}
+		}
+}
+
+void Solver::projectInitial()
+{
+	applyBoundaryConditions(m_time);
+	project(1.0, false);
+	applyBoundaryConditions(m_time);
+}
+
+// --- one stage -----------------------------------------------------------------------------------
+
+void Solver::runStage(int k, double t0, double dt)
+{
+	Impl& I = *m_impl;
+	const Grid& g = m_grid;
+	StageInfo si;
+	si.step = m_step;
+	si.stage = k;
+	si.t0 = t0;
+	si.dt = dt;
+	si.t_stage = t0 + kC[k] * dt;
+	si.t_end = t0 + kC[k + 1] * dt;
+	si.alpha_dt = (kGamma[k] + kRho[k]) * dt;
+	const bool varNu = bool(m_eddyFn);
+	if (varNu)
+	{
+		m_eddyFn(*this, si, m_nuT);
+		fillScalarGhosts(m_nuT);
+	}
+	const Vec3 dV = frameMotion(si.t_end).velocity_W - frameMotion(si.t_stage).velocity_W;
+	if (I.hasOutflow)
+		advanceOutflow(si.alpha_dt, dV);
+	evaluateInflow(si.t_end);
+
+	KernelArgs A;
+	const std::ptrdiff_t o = g.idx(0, 0, 0);
+	A.origin = o;
+	A.U = m_u.data(); A.V = m_v.data(); A.W = m_w.data(); A.P = m_p.data(); A.N = m_nuT.data();
+	A.Qu = I.qu.data(); A.Qv = I.qv.data(); A.Qw = g.dim == 3 ? I.qw.data() : nullptr;
+	A.Ru = I.ru.data(); A.Rv = I.rv.data(); A.Rw = g.dim == 3 ? I.rw.data() : nullptr;
+	A.Su = I.su.data(); A.Sv = I.sv.data(); A.Sw = g.dim == 3 ? I.sw.data() : nullptr;
+	const bool force = m_def.body_force;
+	A.Fx = force ? m_fx.data() : nullptr;
+	A.Fy = force ? m_fy.data() : nullptr;
+	A.Fz = force ? m_fz.data() : nullptr;
+	A.sy = g.sy; A.sz = g.sz;
+	A.nx = g.nx; A.ny = g.ny; A.nz = g.nz; A.dim = g.dim;
+	A.iu0 = I.periodic[0] ? 0 : 1; A.jv0 = I.periodic[1] ? 0 : 1; A.kw0 = I.periodic[2] ? 0 : 1;
+	A.idx = 1.0 / g.dx; A.idy = 1.0 / g.dy; A.idz = 1.0 / g.dz; A.nu = m_def.nu;
+	A.dt = dt; A.gamma = kGamma[k]; A.rho = kRho[k]; A.adt = si.alpha_dt;
+	A.dVx = dV.x; A.dVy = dV.y; A.dVz = g.dim == 3 ? dV.z : 0.0;
+	runPredictor(A, k == 0, varNu, force);
+	// u* becomes the velocity; this stage's R becomes the previous R of the next stage
+	m_u.raw().swap(I.su.raw());
+	m_v.raw().swap(I.sv.raw());
+	I.ru.raw().swap(I.qu.raw());
+	I.rv.raw().swap(I.qv.raw());
+	if (g.dim == 3)
+	{
+		m_w.raw().swap(I.sw.raw());
+		I.rw.raw().swap(I.qw.raw());
+	}
+	fillVelocityGhosts(si.t_end);
+	if (m_forcingFn)
+	{
+		m_forcingFn(*this, si);
+		fillVelocityGhosts(si.t_end);
+	}
+	if (I.hasOutflow)
+	{
+		correctOutflowFlux();
+		fillVelocityGhosts(si.t_end);
+	}
+	project(si.alpha_dt, true);
+	fillVelocityGhosts(si.t_end);
+	fillScalarGhosts(m_p);
+}
+
+// --- dt control ----------------------------------------------------------------------------------
+
+namespace {
+
+double viscousSum(const Grid& g)
+{
+	double s = 1.0 / (g.dx * g.dx) + 1.0 / (g.dy * g.dy);
+	if (g.dim == 3)
+		s += 1.0 / (g.dz * g.dz);
+	return s;
+}
+
+}  // namespace
+
+double Solver::courant(double dt) const { return dt * m_impl->sigmaConv; }
+
+double Solver::stableDt() const
+{
+	const double sv = (m_def.nu + m_impl->maxNuT) * viscousSum(m_grid);
+	const double dc = m_impl->sigmaConv > 0.0 ? m_def.cfl_max / m_impl->sigmaConv : 1e300;
+	const double dv = sv > 0.0 ? kViscousLimit / sv : 1e300;
+	return std::min(dc, dv);
+}
+
+double Solver::adaptiveDt() const
+{
+	const double sv = (m_def.nu + m_impl->maxNuT) * viscousSum(m_grid);
+	const double dc = m_impl->sigmaConv > 0.0 ? m_def.cfl / m_impl->sigmaConv : 1e300;
+	const double dv = sv > 0.0 ? m_def.viscous_number / sv : 1e300;
+	return std::min({dc, dv, m_def.dt_max});
+}
+
+// Computes the Courant sum and max nu_t of the current state; throws SolverError on NaN/inf or a
+// speed above the blow-up limit, naming the component, cell, position, step and time.
+void Solver::scanState(const char* when)
+{
+	const Grid& g = m_grid;
+	const int nx = g.nx, ny = g.ny, nz = g.nz;
+	const std::ptrdiff_t sy = g.sy, sz = g.sz, o = g.idx(0, 0, 0);
+	const double idx = 1.0 / g.dx, idy = 1.0 / g.dy, idz = 1.0 / g.dz;
+	const bool threeD = g.dim == 3;
+	const double* U = m_u.data() + o;
+	const double* V = m_v.data() + o;
+	const double* W = m_w.data() + o;
+	const double* N = m_nuT.data() + o;
+	const double lim = m_blowup;
+	double sigma = 0.0, nut = 0.0;
+	int bad = 0;
+#pragma omp parallel for collapse(2) schedule(static) reduction(max : sigma, nut) reduction(| : bad)
+	for (int k = 0; k < nz; ++k)
+		for (int j = 0; j < ny; ++j)
+		{
+			const std::ptrdiff_t r = j * sy + k * sz;
+			for (int i = 0; i < nx; ++i)
+			{
+				const std::ptrdiff_t c = r + i;
+				const double au = std::max(std::fabs(U[c]), std::fabs(U[c + 1]));
+				const double av = std::max(std::fabs(V[c]), std::fabs(V[c + sy]));
+				const double aw = threeD ? std::max(std::fabs(W[c]), std::fabs(W[c + sz])) : 0.0;
+				const double s = au * idx + av * idy + aw * idz;
+				if (!(au <= lim && av <= lim && aw <= lim && std::isfinite(N[c])))
+					bad = 1;
+				sigma = std::max(sigma, s);
+				nut = std::max(nut, N[c]);
+			}
+		}
+	if (bad)
+	{
+		// find the first offending face (serial, rare path)
+		const Field* comps[3] = {&m_u, &m_v, &m_w};
+		const char* names[3] = {"u", "v", "w"};
+		for (int k = 0; k < nz; ++k)
+			for (int j = 0; j < ny; ++j)
+				for (int i = 0; i < nx; ++i)
+					for (int cpt = 0; cpt < (threeD ? 4 : 3); ++cpt)
+					{
+						const int cc = threeD ? cpt : (cpt == 2 ? 3 : cpt);
+						const double val = cc == 3 ? m_nuT(i, j, k) : (*comps[cc])(i, j, k);
+						const bool isBad = cc == 3 ? !std::isfinite(val) : !(std::fabs(val) <= lim);
+						if (!isBad)
+							continue;
+						std::ostringstream os;
+						os << "fluid solver stopped " << when << ": " << (cc == 3 ? "nu_t" : names[cc]) << " = " << val
+						   << (std::isfinite(val) ? " m/s exceeds the blow-up limit " + fmt(lim) + " m/s" : " is not finite")
+						   << " at cell (" << i << ", " << j << ", " << k << "), frame position ("
+						   << fmt(g.xc(i)) << ", " << fmt(g.yc(j)) << ", " << fmt(g.zc(k)) << ") m, step " << m_step
+						   << ", t = " << fmt(m_time) << " s";
+						if (!m_impl->lastCheckpoint.empty())
+							os << "; last good checkpoint: " << m_impl->lastCheckpoint;
+						else
+							os << "; no checkpoint was written (checkpoint_every = 0)";
+						throw SolverError(os.str());
+					}
+		throw SolverError(std::string("fluid solver stopped ") + when + ": non-finite value found at step "
+			+ std::to_string(m_step));
+	}
+	m_impl->sigmaConv = sigma;
+	m_impl->maxNuT = nut;
+}
+
+// --- the step ------------------------------------------------------------------------------------
+
+double Solver::step(double dtIn)
+{
+	if (!(std::isfinite(dtIn) && dtIn >= 0.0))
+		throw InputError("dt = " + fmt(dtIn) + " s is out of range: must be finite and >= 0 s (0 = adaptive)");
+	scanState("before the step");
+	double dt = dtIn;
+	if (dtIn > 0.0)
+	{
+		const double co = dtIn * m_impl->sigmaConv;
+		const double vn = dtIn * (m_def.nu + m_impl->maxNuT) * viscousSum(m_grid);
+		if (co > m_def.cfl_max || vn > kViscousLimit)
+		{
+			std::ostringstream os;
+			os << "dt = " << fmt(dtIn) << " s is above the stability limit " << fmt(stableDt())
+			   << " s at step " << m_step << " (t = " << fmt(m_time) << " s): Courant number = " << fmt(co)
+			   << " (limit cfl_max = " << fmt(m_def.cfl_max) << "), viscous number = " << fmt(vn)
+			   << " (limit 0.4125)";
+			throw InputError(os.str());
+		}
+	}
+	else
+	{
+		dt = adaptiveDt();
+		if (!(dt < 1e29))
+			throw InputError("adaptive dt is undefined: the flow is at rest and nu = 0; pass dt > 0 or set dt_max");
+	}
+	const double t0 = m_time;
+	omp_set_num_threads(m_threads);
+	for (int k = 0; k < 3; ++k)
+		runStage(k, t0, dt);
+	// frame position: Simpson's rule on V(t) (exact for constant acceleration)
+	const Vec3 v0 = frameMotion(t0).velocity_W, vm = frameMotion(t0 + 0.5 * dt).velocity_W,
+		v1 = frameMotion(t0 + dt).velocity_W;
+	m_framePos_W = m_framePos_W + (dt / 6.0) * (v0 + 4.0 * vm + v1);
+	m_time = t0 + dt;
+	m_lastDt = dt;
+	++m_step;
+	scanState("after the step");
+	if (m_def.checkpoint_every > 0 && m_step % m_def.checkpoint_every == 0)
+		writeAutoCheckpoint();
+	if (m_postStepFn)
+		m_postStepFn(*this);
+	return dt;
+}
+
+void Solver::writeAutoCheckpoint()
+{
+	saveCheckpoint(m_def.checkpoint_path);
+	m_impl->lastCheckpoint = m_def.checkpoint_path + " (step " + std::to_string(m_step) + ", t = " + fmt(m_time) + " s)";
+}
+
+}  // namespace wb::fluid
