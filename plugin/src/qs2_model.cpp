@@ -1,0 +1,44 @@
+#include "windborne/qs2_model.h"
+
+#include <cmath>
+
+#include "planar_flow.h"
+
+namespace wb {
+
+Qs2Model::Qs2Model(const Qs2Params& p) : m_p(p)
+{
+	validate(m_p);
+}
+
+PlateCoefficients Qs2Model::coefficients(double alpha, double omegaStar) const
+{
+	const double a = wrapAngle(alpha);
+	return coefficientsSinCos(std::sin(a), std::cos(a), omegaStar);
+}
+
+PlateCoefficients Qs2Model::coefficientsSinCos(double sinA, double cosA, double omegaStar) const
+{
+	const RotatingValues r = m_p.rotating.at(omegaStar);
+	const double s = sgn(omegaStar);  // Eq 29: k1
+	const double sin2a = 2.0 * sinA * cosA;
+	const double cos2a = (cosA - sinA) * (cosA + sinA);
+	PlateCoefficients c;
+	// Eq 26: sin(2a - pi/2) = -cos 2a
+	c.cd = r.cd_mean - RotatingCoefficients::amplitude(r.cd_rms, r.cd_mean) * cos2a;
+	// Eq 27 with the Magnus-sense mean lift (qs-models.md section 4)
+	c.cl = -s * r.cl_mean + RotatingCoefficients::amplitude(r.cl_rms, r.cl_mean) * sin2a;
+	// Eq 28
+	c.cm = s * r.cm_mean - RotatingCoefficients::amplitude(r.cm_rms, r.cm_mean) * sin2a;
+	return c;
+}
+
+AeroLoad Qs2Model::load(const PlateGeometry& g, const BodyState& s, const btVector3& u_air_W,
+                        double air_density) const
+{
+	detail::PlanarFlow f;
+	if (!detail::planarFlow(g, s, u_air_W, f)) return AeroLoad();
+	return detail::planarLoad(g, f, coefficientsSinCos(f.sinA, f.cosA, f.omegaStar), air_density);
+}
+
+}  // namespace wb
