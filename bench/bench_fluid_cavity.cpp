@@ -1,0 +1,499 @@
+// bench_fluid_cavity: lid-driven cavity, windborne against OpenFOAM's icoFoam on the same grid.
+//
+//   bench_fluid_cavity [--n 256] [--re 100] [--dt 0.002] [--steps 200]
+//                      [--steady-n 128] [--steady-time 20] [--no-steady] [--no-openfoam]
+//                      [--threads 1] [--case-dir DIR] [--out DIR]
+//
+// 1. Timing: n^2 cells, Re, 200 steps of dt = 0.002 (Co = 0.51 at 256^2) for icoFoam (PISO with 2
+//    correctors, GAMG pressure; case files bench/openfoam/cavity256, our own dictionaries). Our
+//    solver is explicit in the viscous term: when dt is above its viscous limit
+//    (dt nu (2/h^2) <= 0.4125) it takes the largest stable fixed dt (viscous number 0.4) and covers
+//    the SAME physical time (steps * dt) with more steps. Printed: wall time, ns/cell/step of both,
+//    and the ratios per step and for the same physical time.
+// 2. Accuracy: both codes run to --steady-time on a --steady-n grid (icoFoam at Co = 0.51, ours
+//    adaptive at CFL 0.5); max |u - u_Ghia| on x = 0.5 and max |v - v_Ghia| on y = 0.5 over the
+//    interior points of Ghia, Ghia & Shin (1982) Tables I and II (Re 100, 400, 1000; copied from
+//    ../shared/reference/fluid-benchmarks.md C.2). Both codes are post-processed identically from
+//    cell-centred velocities: x = 0.5 (a face line for even n) is the mean of the two adjacent
+//    cell columns, then linear interpolation in y between cell centres and the wall values.
+//    The change of the fields over the last time unit is printed as the steadiness check.
+//
+// OpenFOAM is used only when `icoFoam` and `blockMesh` are on PATH (Debian package `openfoam`,
+// WM_PROJECT_DIR=/usr/share/openfoam); otherwise the bench says so and prints our side only.
+#include "windborne/fluid/solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <dirent.h>
+#include <fstream>
+#include <iterator>
+#include <regex>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
+
+using namespace wb::fluid;
+
+namespace {
+
+// Ghia, Ghia & Shin (1982), Tables I and II, via fluid-benchmarks.md C.2. Interior points only.
+// u on x = 0.5: y, Re 100, Re 400, Re 1000
+const double kGhiaU[][4] = {
+	{0.9766, 0.84123, 0.75837, 0.65928}, {0.9688, 0.78871, 0.68439, 0.57492},
+	{0.9609, 0.73722, 0.61756, 0.51117}, {0.9531, 0.68717, 0.55892, 0.46604},
+	{0.8516, 0.23151, 0.29093, 0.33304}, {0.7344, 0.00332, 0.16256, 0.18719},
+	{0.6172, -0.13641, 0.02135, 0.05702}, {0.5000, -0.20581, -0.11477, -0.06080},
+	{0.4531, -0.21090, -0.17119, -0.10648}, {0.2813, -0.15662, -0.32726, -0.27805},
+	{0.1719, -0.10150, -0.24299, -0.38289}, {0.1016, -0.06434, -0.14612, -0.29730},
+	{0.0703, -0.04775, -0.10338, -0.22220}, {0.0625, -0.04192, -0.09266, -0.20196},
+	{0.0547, -0.03717, -0.08186, -0.18109}};
+// v on y = 0.5: x, Re 100, Re 400, Re 1000 (Re 400 at x = 0.9063 is the known misprint: NaN)
+const double kGhiaV[][4] = {
+	{0.9688, -0.05906, -0.12146, -0.21388}, {0.9609, -0.07391, -0.15663, -0.27669},
+	{0.9531, -0.08864, -0.19254, -0.33714}, {0.9453, -0.10313, -0.22847, -0.39188},
+	{0.9063, -0.16914, NAN, -0.51550}, {0.8594, -0.22445, -0.44993, -0.42665},
+	{0.8047, -0.24533, -0.38598, -0.31966}, {0.5000, 0.05454, 0.05186, 0.02526},
+	{0.2344, 0.17527, 0.30174, 0.32235}, {0.2266, 0.17507, 0.30203, 0.33075},
+	{0.1563, 0.16077, 0.28124, 0.37095}, {0.0938, 0.12317, 0.22965, 0.32627},
+	{0.0781, 0.10890, 0.20920, 0.30353}, {0.0703, 0.10091, 0.19713, 0.29012},
+	{0.0625, 0.09233, 0.18360, 0.27485}};
+
+double now()
+{
+	return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// cell-centred velocity of an n x n cavity, index i + n j
+struct CellField
+{
+	int n = 0;
+	std::vector<double> u, v;
+};
+
+// profile through the cell centres along a centre line, with the wall values at both ends
+// axis 0: u(y) on x = 0.5; axis 1: v(x) on y = 0.5
+double centreline(const CellField& f, int axis, double s)
+{
+	const int n = f.n;
+	auto val = [&](int c)  // value at cell-centre index c along the line (mean of the 2 middle rows)
+	{
+		const int m0 = n / 2 - 1, m1 = n / 2;
+		if (n % 2 == 1)
+			return axis == 0 ? f.u[(n / 2) + n * c] : f.v[c + n * (n / 2)];
+		return axis == 0 ? 0.5 * (f.u[m0 + n * c] + f.u[m1 + n * c]) : 0.5 * (f.v[c + n * m0] + f.v[c + n * m1]);
+	};
+	const double wallHi = axis == 0 ? 1.0 : 0.0;  // the lid at y = 1 moves with u = 1
+	const double h = 1.0 / n;
+	const double pos = s / h - 0.5;  // fractional cell-centre index
+	if (pos <= 0.0)
+	{
+		const double w = s / (0.5 * h);
+		return w * val(0);
+	}
+	if (pos >= n - 1)
+	{
+		const double w = (1.0 - s) / (0.5 * h);
+		return w * val(n - 1) + (1.0 - w) * wallHi;
+	}
+	const int c = int(std::floor(pos));
+	const double w = pos - c;
+	return (1.0 - w) * val(c) + w * val(c + 1);
+}
+
+int reColumn(double re)
+{
+	if (re == 100.0)
+		return 1;
+	if (re == 400.0)
+		return 2;
+	if (re == 1000.0)
+		return 3;
+	return 0;
+}
+
+void ghiaError(const CellField& f, double re, double& eu, double& ev)
+{
+	const int col = reColumn(re);
+	eu = ev = NAN;
+	if (col == 0)
+		return;
+	eu = ev = 0.0;
+	for (const auto& r : kGhiaU)
+		eu = std::max(eu, std::fabs(centreline(f, 0, r[0]) - r[col]));
+	for (const auto& r : kGhiaV)
+		if (!std::isnan(r[col]))
+			ev = std::max(ev, std::fabs(centreline(f, 1, r[0]) - r[col]));
+}
+
+double maxChange(const CellField& a, const CellField& b)
+{
+	double m = 0.0;
+	for (std::size_t q = 0; q < a.u.size(); ++q)
+		m = std::max({m, std::fabs(a.u[q] - b.u[q]), std::fabs(a.v[q] - b.v[q])});
+	return m;
+}
+
+// ---------------------------------------------------------------------------- windborne side
+SolverDef cavityDef(int n, double re, int threads)
+{
+	SolverDef d;
+	d.grid.dim = 2;
+	d.grid.nx = d.grid.ny = n;
+	d.grid.lx = d.grid.ly = 1.0;
+	for (auto& bc : d.bc)
+		bc.type = BcType::Wall;
+	d.bc[int(Face::YMax)].wall_velocity_W = {1.0, 0.0, 0.0};
+	d.nu = 1.0 / re;
+	d.cfl = 0.5;
+	d.threads = threads;
+	return d;
+}
+
+CellField cellField(const Solver& s)
+{
+	CellField f;
+	f.n = s.grid().nx;
+	std::vector<double> w;
+	s.cellVelocity(f.u, f.v, w);
+	return f;
+}
+
+struct OurRun
+{
+	double wall = 0.0, dt = 0.0;
+	long steps = 0;
+	bool dtReduced = false;
+};
+
+// fixed-dt run of `physicalTime` seconds; dt reduced to the viscous limit when needed
+OurRun runOursFixed(int n, double re, double dt, double physicalTime, int threads)
+{
+	Solver s(cavityDef(n, re, threads));
+	s.applyBoundaryConditions(0.0);
+	OurRun r;
+	const double h = 1.0 / n, dtVisc = 0.4 / ((1.0 / re) * 2.0 / (h * h));
+	r.dt = dt;
+	if (dt > dtVisc)
+	{
+		r.dt = physicalTime / std::ceil(physicalTime / dtVisc);
+		r.dtReduced = true;
+	}
+	r.steps = long(std::lround(physicalTime / r.dt));
+	const double t0 = now();
+	for (long m = 0; m < r.steps; ++m)
+		s.step(r.dt);
+	r.wall = now() - t0;
+	return r;
+}
+
+// adaptive run to tEnd; returns the final field and the field one time unit earlier
+void runOursSteady(int n, double re, double tEnd, int threads, CellField& last, CellField& prev, double& wall, long& steps)
+{
+	Solver s(cavityDef(n, re, threads));
+	s.applyBoundaryConditions(0.0);
+	const double t0 = now();
+	bool havePrev = false;
+	while (s.time() < tEnd - 1e-12)
+	{
+		if (!havePrev && s.time() >= tEnd - 1.0 - 1e-12)
+		{
+			prev = cellField(s);
+			havePrev = true;
+		}
+		s.step(std::min(s.adaptiveDt(), tEnd - s.time()));
+	}
+	wall = now() - t0;
+	steps = long(s.stepCount());
+	last = cellField(s);
+}
+
+// ---------------------------------------------------------------------------- OpenFOAM side
+bool haveOpenFoam()
+{
+	return std::system("command -v icoFoam >/dev/null 2>&1 && command -v blockMesh >/dev/null 2>&1") == 0;
+}
+
+std::string readFile(const std::string& path)
+{
+	std::ifstream f(path);
+	if (!f)
+		throw std::runtime_error("cannot read " + path);
+	return std::string(std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>());
+}
+
+void writeFile(const std::string& path, const std::string& text)
+{
+	std::ofstream f(path);
+	f << text;
+	if (!f)
+		throw std::runtime_error("cannot write " + path);
+}
+
+// replace the value of "key value;" entries in an OpenFOAM dictionary
+void setEntry(const std::string& path, const std::string& key, const std::string& value)
+{
+	std::string text = readFile(path);
+	// a line that starts with the key (comment lines start with //)
+	const std::regex re("(^|\\n)([ \\t]*" + key + "[ \\t]+)[^;\\n]*;");
+	std::smatch m;
+	if (!std::regex_search(text, m, re))
+		throw std::runtime_error("no entry '" + key + "' in " + path);
+	const std::size_t start = std::size_t(m.position(0)) + m.length(1) + m.length(2);
+	const std::size_t end = std::size_t(m.position(0)) + m.length(0);
+	text = text.substr(0, start) + value + ";" + text.substr(end);
+	writeFile(path, text);
+}
+
+std::string fmt(double x)
+{
+	char b[64];
+	std::snprintf(b, sizeof b, "%.10g", x);
+	return b;
+}
+
+int run(const std::string& cmd)
+{
+	return std::system(cmd.c_str());
+}
+
+// copy the template case and set grid, nu, dt, end time and write interval
+std::string prepareCase(const std::string& templ, int n, double re, double dt, double endTime, long writeEvery)
+{
+	char dirTemplate[] = "/tmp/wb_bench_cavity_XXXXXX";
+	const char* dir = mkdtemp(dirTemplate);
+	if (!dir)
+		throw std::runtime_error("mkdtemp failed");
+	const std::string d = dir;
+	if (run("cp -r '" + templ + "/.' '" + d + "/'") != 0)
+		throw std::runtime_error("cannot copy the case " + templ);
+	setEntry(d + "/system/blockMeshDict", "nCells", std::to_string(n));
+	setEntry(d + "/system/controlDict", "deltaT", fmt(dt));
+	setEntry(d + "/system/controlDict", "endTime", fmt(endTime));
+	setEntry(d + "/system/controlDict", "writeInterval", std::to_string(writeEvery));
+	setEntry(d + "/constant/transportProperties", "nu", "[0 2 -1 0 0 0 0] " + fmt(1.0 / re));
+	if (run("cd '" + d + "' && blockMesh > log.blockMesh 2>&1") != 0)
+		throw std::runtime_error("blockMesh failed; see " + d + "/log.blockMesh");
+	return d;
+}
+
+// numeric time directories, ascending
+std::vector<std::pair<double, std::string>> timeDirs(const std::string& caseDir)
+{
+	std::vector<std::pair<double, std::string>> out;
+	DIR* dp = opendir(caseDir.c_str());
+	if (!dp)
+		return out;
+	while (dirent* e = readdir(dp))
+	{
+		const std::string name = e->d_name;
+		char* end = nullptr;
+		const double t = std::strtod(name.c_str(), &end);
+		if (!name.empty() && end && *end == '\0' && t > 0.0)
+			out.emplace_back(t, name);
+	}
+	closedir(dp);
+	std::sort(out.begin(), out.end());
+	return out;
+}
+
+// internalField of a volVectorField written in ascii (blockMesh order: x fastest, then y)
+CellField readU(const std::string& path, int n)
+{
+	const std::string text = readFile(path);
+	std::size_t p = text.find("internalField");
+	if (p == std::string::npos)
+		throw std::runtime_error("no internalField in " + path);
+	p = text.find("List<vector>", p);
+	if (p == std::string::npos)
+		throw std::runtime_error("internalField of " + path + " is not a nonuniform list");
+	std::istringstream in(text.substr(p + 12));
+	long count = 0;
+	in >> count;
+	if (count != long(n) * n)
+		throw std::runtime_error(path + ": " + std::to_string(count) + " cells, expected " + std::to_string(n * n));
+	CellField f;
+	f.n = n;
+	f.u.resize(count);
+	f.v.resize(count);
+	char c;
+	in >> c;  // (
+	for (long q = 0; q < count; ++q)
+	{
+		double w;
+		in >> c >> f.u[q] >> f.v[q] >> w >> c;
+	}
+	if (!in)
+		throw std::runtime_error("parse error in " + path);
+	return f;
+}
+
+double runFoam(const std::string& caseDir)
+{
+	const double t0 = now();
+	if (run("cd '" + caseDir + "' && icoFoam > log.icoFoam 2>&1") != 0)
+		throw std::runtime_error("icoFoam failed; see " + caseDir + "/log.icoFoam");
+	return now() - t0;
+}
+
+std::string sourceDir()
+{
+	std::string f = __FILE__;
+	const auto slash = f.rfind('/');
+	return slash == std::string::npos ? "." : f.substr(0, slash);
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	int n = 256, steadyN = 128, threads = 1;
+	double re = 100.0, dt = 0.002, steadyTime = 20.0;
+	long steps = 200;
+	bool steady = true, foam = true;
+	std::string caseDir = sourceDir() + "/openfoam/cavity256", out;
+	for (int a = 1; a < argc; ++a)
+	{
+		const std::string arg = argv[a];
+		auto next = [&]() -> std::string
+		{
+			if (a + 1 >= argc)
+				throw std::invalid_argument(arg + " needs a value");
+			return argv[++a];
+		};
+		if (arg == "--n")
+			n = std::stoi(next());
+		else if (arg == "--re")
+			re = std::stod(next());
+		else if (arg == "--dt")
+			dt = std::stod(next());
+		else if (arg == "--steps")
+			steps = std::stol(next());
+		else if (arg == "--steady-n")
+			steadyN = std::stoi(next());
+		else if (arg == "--steady-time")
+			steadyTime = std::stod(next());
+		else if (arg == "--no-steady")
+			steady = false;
+		else if (arg == "--no-openfoam")
+			foam = false;
+		else if (arg == "--threads")
+			threads = std::stoi(next());
+		else if (arg == "--case-dir")
+			caseDir = next();
+		else if (arg == "--out")
+			out = next();
+		else
+		{
+			std::fprintf(stderr, "unknown option %s (see the header of bench/bench_fluid_cavity.cpp)\n", arg.c_str());
+			return 2;
+		}
+	}
+	if (n < 8 || steadyN < 8 || !(re > 0) || !(dt > 0) || steps < 1 || !(steadyTime > 1.0) || threads < 1)
+	{
+		std::fprintf(stderr, "bad option: need n, steady-n >= 8, re > 0, dt > 0, steps >= 1, steady-time > 1, threads >= 1\n");
+		return 2;
+	}
+	const bool foamThere = foam && haveOpenFoam();
+	if (foam && !foamThere)
+		std::printf("OpenFOAM (icoFoam, blockMesh) is NOT on PATH: install the Debian package `openfoam` to run the baseline; printing windborne only\n");
+	if (foamThere && !std::getenv("WM_PROJECT_DIR"))
+		setenv("WM_PROJECT_DIR", "/usr/share/openfoam", 0);
+	const double T = steps * dt, cells = double(n) * n;
+	std::printf("bench_fluid_cavity: lid-driven cavity Re %g, %d^2 cells, %ld steps of dt %g (t = %g), Co = %.3f\n", re, n, steps, dt, T, dt * n);
+
+	// 1. timing
+	const OurRun ours = runOursFixed(n, re, dt, T, threads);
+	const double oursNs = 1e9 * ours.wall / (cells * ours.steps);
+	std::printf("\nwindborne (%d thread%s): %ld steps of dt %.4g%s, wall %.3f s, %.1f ns/cell/step\n", threads, threads > 1 ? "s" : "",
+		ours.steps, ours.dt, ours.dtReduced ? " (explicit viscous limit: dt nu 2/h^2 = 0.4)" : "", ours.wall, oursNs);
+	if (foamThere)
+	{
+		try
+		{
+			const std::string d = prepareCase(caseDir, n, re, dt, T, steps);
+			const double wall = runFoam(d);
+			const double foamNs = 1e9 * wall / (cells * steps);
+			std::printf("icoFoam (1 process, PISO 2 correctors, GAMG p): %ld steps of dt %g, wall %.3f s (incl. start-up), %.1f ns/cell/step\n",
+				steps, dt, wall, foamNs);
+			std::printf("anchor (fluid-benchmarks.md, issue 3): icoFoam 30.8 s for 200 steps at 256^2, ~2,350 ns/cell/step\n");
+			std::printf("ratio icoFoam / windborne: per cell-step %.2f, for the same physical time t = %g: %.2f (target >= 10)\n",
+				foamNs / oursNs, T, wall / ours.wall);
+			run("rm -rf '" + d + "'");
+		}
+		catch (const std::exception& e)
+		{
+			std::printf("icoFoam run failed: %s\n", e.what());
+		}
+	}
+
+	// 2. steady-state accuracy
+	if (steady)
+	{
+		std::printf("\nsteady state on %d^2 to t = %g (Ghia et al. 1982 Re %g):\n", steadyN, steadyTime, re);
+		CellField last, prev;
+		double wall = 0.0;
+		long st = 0;
+		runOursSteady(steadyN, re, steadyTime, threads, last, prev, wall, st);
+		double eu, ev;
+		ghiaError(last, re, eu, ev);
+		std::printf("  windborne: %ld adaptive steps, wall %.2f s, max|u-u_Ghia| %.4f, max|v-v_Ghia| %.4f, max change over the last time unit %.2e\n",
+			st, wall, eu, ev, maxChange(last, prev));
+		if (!out.empty())
+		{
+			std::ofstream fu(out + "/cavity_u_centerline.csv"), fv(out + "/cavity_v_centerline.csv");
+			fu << "y,u\n";
+			fv << "x,v\n";
+			for (int q = 0; q <= 200; ++q)
+			{
+				const double s = q / 200.0;
+				fu << s << "," << centreline(last, 0, s) << "\n";
+				fv << s << "," << centreline(last, 1, s) << "\n";
+			}
+		}
+		if (foamThere)
+		{
+			try
+			{
+				const double dtF = 0.51 / steadyN;  // Co = 0.51 as the timing run
+				const long total = long(std::lround(steadyTime / dtF));
+				const long every = long(std::lround(1.0 / dtF));
+				const std::string d = prepareCase(caseDir, steadyN, re, dtF, total * dtF, every);
+				const double wallF = runFoam(d);
+				const auto dirs = timeDirs(d);
+				if (dirs.size() < 2)
+					throw std::runtime_error("fewer than two time directories in " + d);
+				const CellField fl = readU(d + "/" + dirs.back().second + "/U", steadyN);
+				const CellField fp = readU(d + "/" + dirs[dirs.size() - 2].second + "/U", steadyN);
+				double eu2, ev2;
+				ghiaError(fl, re, eu2, ev2);
+				std::printf("  icoFoam:   %ld steps of dt %.5f, wall %.2f s, max|u-u_Ghia| %.4f, max|v-v_Ghia| %.4f, max change over the last %g time units %.2e\n",
+					total, dtF, wallF, eu2, ev2, dirs.back().first - dirs[dirs.size() - 2].first, maxChange(fl, fp));
+				std::printf("  Ghia error ratio icoFoam / windborne: u %.2f, v %.2f (>= 1: ours equal or smaller)\n", eu2 / eu, ev2 / ev);
+				std::printf("  time to steady state: icoFoam / windborne = %.2f\n", wallF / wall);
+				if (!out.empty())
+				{
+					std::ofstream fu(out + "/cavity_u_centerline_icofoam.csv"), fv(out + "/cavity_v_centerline_icofoam.csv");
+					fu << "y,u\n";
+					fv << "x,v\n";
+					for (int q = 0; q <= 200; ++q)
+					{
+						const double s = q / 200.0;
+						fu << s << "," << centreline(fl, 0, s) << "\n";
+						fv << s << "," << centreline(fl, 1, s) << "\n";
+					}
+				}
+				run("rm -rf '" + d + "'");
+			}
+			catch (const std::exception& e)
+			{
+				std::printf("  icoFoam steady run failed: %s\n", e.what());
+			}
+		}
+	}
+	return 0;
+}

@@ -1,0 +1,204 @@
+// bench_fluid_tgv: 3D Taylor-Green vortex (Re = 1600, (2 pi)^3 periodic box) on 1 and 2 threads.
+// Prints the cost of a full RK3 step (3 FFT Poisson solves) in ns/cell/step next to the CaNS
+// anchors measured on this machine class, the OpenMP speed-up 1 -> 2 threads, and the
+// time-to-solution to t = 10 (L/V0) against CaNS doing the same number of steps.
+//
+//   bench_fluid_tgv [--n 128] [--steps 5] [--repeats 3] [--full] [--out DIR]
+//
+// Each thread count is timed as the fastest of --repeats blocks of --steps fixed-dt steps.
+//
+// --full additionally runs to t = 10 on 2 threads with the adaptive dt (CFL 0.5) and reports the
+// peak dissipation rate -dE/dt against the literature value (0.0127-0.013 near t = 9), the
+// measured time-to-solution and the CaNS estimate for the same steps; with --out it writes
+// DIR/tgv3d_energy.csv (t, E, -dE/dt, resolved 2 nu <S:S>).
+//
+// Anchors (../shared/reference/fluid-benchmarks.md, section A.3, "measured here" on the same
+// 2-core AMD EPYC VM): CaNS git 245a233, 3D TGV Re 1600 at 128^3, double precision, -O3, RK3 with
+// 3 FFT Poisson solves per step: 1.42 s/step = 678 ns/cell/step on 1 core, 0.72-0.79 s/step =
+// ~350 ns/cell/step on 2 MPI ranks.
+#include "windborne/fluid/io.h"
+#include "windborne/fluid/solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using namespace wb::fluid;
+
+namespace {
+
+constexpr double kCansNs1 = 678.0;  // ns/cell/step, 1 core (fluid-benchmarks.md A.3)
+constexpr double kCansNs2 = 350.0;  // ns/cell/step, 2 MPI ranks (fluid-benchmarks.md A.3)
+
+double now()
+{
+	return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+std::string loadAverage()
+{
+	std::ifstream f("/proc/loadavg");
+	std::string a, b, c;
+	f >> a >> b >> c;
+	return a + " " + b + " " + c;
+}
+
+SolverDef tgvDef(int n, int threads)
+{
+	SolverDef d;
+	d.grid.dim = 3;
+	d.grid.nx = d.grid.ny = d.grid.nz = n;
+	d.grid.lx = d.grid.ly = d.grid.lz = 2.0 * M_PI;
+	for (auto& bc : d.bc)
+		bc.type = BcType::Periodic;
+	d.nu = 1.0 / 1600.0;  // V0 = 1, L = 1, Re = 1600
+	d.cfl = 0.5;
+	d.threads = threads;
+	return d;
+}
+
+// u0 = sin x cos y cos z, v0 = -cos x sin y cos z, w0 = 0 (discretely divergence-free on the MAC grid)
+void setTgv(Solver& s)
+{
+	const Grid& g = s.grid();
+	for (int k = 0; k < g.nz; ++k)
+		for (int j = 0; j < g.ny; ++j)
+			for (int i = 0; i < g.nx; ++i)
+			{
+				s.u()(i, j, k) = std::sin(g.xf(i)) * std::cos(g.yc(j)) * std::cos(g.zc(k));
+				s.v()(i, j, k) = -std::cos(g.xc(i)) * std::sin(g.yf(j)) * std::cos(g.zc(k));
+				s.w()(i, j, k) = 0.0;
+			}
+	s.applyBoundaryConditions(0.0);
+}
+
+struct Timing
+{
+	double secondsPerStep = 0.0, nsPerCellStep = 0.0, dt = 0.0;
+};
+
+// the fastest of `repeats` blocks of `steps` steps (the machine is shared: the minimum is the
+// least disturbed estimate)
+Timing timeSteps(int n, int threads, int steps, int repeats)
+{
+	Solver s(tgvDef(n, threads));  // FFTW planning happens here, untimed
+	setTgv(s);
+	const double dt = s.adaptiveDt();
+	s.step(dt);  // warm-up (first touch, caches)
+	double best = 1e300;
+	for (int r = 0; r < repeats; ++r)
+	{
+		const double t0 = now();
+		for (int m = 0; m < steps; ++m)
+			s.step(dt);
+		best = std::min(best, (now() - t0) / steps);
+	}
+	return {best, 1e9 * best / double(s.grid().cells()), dt};
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	int n = 128, steps = 5, repeats = 3;
+	bool full = false;
+	std::string out;
+	for (int a = 1; a < argc; ++a)
+	{
+		const std::string arg = argv[a];
+		if (arg == "--n" && a + 1 < argc)
+			n = std::atoi(argv[++a]);
+		else if (arg == "--steps" && a + 1 < argc)
+			steps = std::atoi(argv[++a]);
+		else if (arg == "--repeats" && a + 1 < argc)
+			repeats = std::atoi(argv[++a]);
+		else if (arg == "--full")
+			full = true;
+		else if (arg == "--out" && a + 1 < argc)
+			out = argv[++a];
+		else
+		{
+			std::fprintf(stderr, "usage: bench_fluid_tgv [--n N] [--steps K] [--repeats R] [--full] [--out DIR]\n");
+			return 2;
+		}
+	}
+	if (n < 8 || steps < 1 || repeats < 1)
+	{
+		std::fprintf(stderr, "--n = %d must be >= 8, --steps = %d and --repeats = %d >= 1\n", n, steps, repeats);
+		return 2;
+	}
+	const double cells = double(n) * n * n;
+	std::printf("bench_fluid_tgv: 3D Taylor-Green, Re 1600, %d^3 = %.0f cells, full RK3 step (3 FFT Poisson solves)\n", n, cells);
+	std::printf("load average before: %s (2 cores shared; other jobs inflate our times)\n", loadAverage().c_str());
+	const Timing t1 = timeSteps(n, 1, steps, repeats);
+	const Timing t2 = timeSteps(n, 2, steps, repeats);
+	std::printf("\n%-28s %12s %14s %16s %18s\n", "run", "s/step", "ns/cell/step", "CaNS ns/c/s", "CaNS / ours");
+	std::printf("%-28s %12.4f %14.1f %16.1f %18.2f\n", "windborne 1 thread", t1.secondsPerStep, t1.nsPerCellStep, kCansNs1, kCansNs1 / t1.nsPerCellStep);
+	std::printf("%-28s %12.4f %14.1f %16.1f %18.2f\n", "windborne 2 threads", t2.secondsPerStep, t2.nsPerCellStep, kCansNs2, kCansNs2 / t2.nsPerCellStep);
+	std::printf("OpenMP speed-up 1 -> 2 threads: %.2f (target >= 1.7)\n", t1.secondsPerStep / t2.secondsPerStep);
+	if (n != 128)
+		std::printf("note: the CaNS anchors are for 128^3; at %d^3 the ratios compare different sizes\n", n);
+
+	// time-to-solution to t = 10 at the initial CFL-limited dt (an upper bound on the steps: the
+	// velocity only decays); CaNS is charged the same number of steps at its measured cost
+	const double tEnd = 10.0;
+	const double nSteps = std::ceil(tEnd / t2.dt);
+	const double ours = nSteps * t2.secondsPerStep, cans = nSteps * kCansNs2 * 1e-9 * cells;
+	std::printf("\ntime-to-solution to t = %.0f with dt = %.5f (CFL 0.5 at t = 0): %.0f steps\n", tEnd, t2.dt, nSteps);
+	std::printf("  windborne 2 threads %.0f s, CaNS 2 ranks (same steps, 350 ns/cell/step) %.0f s, ratio CaNS/ours %.2f\n", ours, cans, cans / ours);
+
+	if (full)
+	{
+		std::printf("\nfull run to t = %.0f on 2 threads, adaptive dt (CFL 0.5) ...\n", tEnd);
+		Solver s(tgvDef(n, 2));
+		setTgv(s);
+		std::vector<std::vector<double>> rows;
+		double tPrev = 0.0, ePrev = s.kineticEnergy();
+		rows.push_back({0.0, ePrev, std::nan(""), s.dissipation()});
+		double peak = 0.0, tPeak = 0.0, peakRes = 0.0, tPeakRes = 0.0;
+		const double w0 = now();
+		while (s.time() < tEnd - 1e-12)
+		{
+			const double dt = std::min(s.adaptiveDt(), tEnd - s.time());
+			s.step(dt);
+			const double e = s.kineticEnergy(), eps = s.dissipation();
+			// -dE/dt at the midpoint of the step
+			const double rate = -(e - ePrev) / (s.time() - tPrev);
+			const double tMid = 0.5 * (s.time() + tPrev);
+			if (rate > peak)
+			{
+				peak = rate;
+				tPeak = tMid;
+			}
+			if (eps > peakRes)
+			{
+				peakRes = eps;
+				tPeakRes = s.time();
+			}
+			rows.push_back({s.time(), e, rate, eps});
+			tPrev = s.time();
+			ePrev = e;
+		}
+		const double wall = now() - w0;
+		const double nsCell = 1e9 * wall / (cells * double(s.stepCount()));
+		std::printf("  %lld steps, wall %.1f s, %.1f ns/cell/step (2 threads)\n", (long long)s.stepCount(), wall, nsCell);
+		std::printf("  peak -dE/dt = %.5f at t = %.2f; peak 2 nu <S:S> = %.5f at t = %.2f\n", peak, tPeak, peakRes, tPeakRes);
+		std::printf("  literature (Brachet et al. 1983, van Rees et al. 2011; fluid-benchmarks.md C.1): 0.0127-0.013 near t = 9\n");
+		std::printf("  error of the peak -dE/dt vs 0.0127: %+.1f %%, vs 0.013: %+.1f %%\n", 100.0 * (peak / 0.0127 - 1.0), 100.0 * (peak / 0.013 - 1.0));
+		std::printf("  time-to-solution: windborne %.0f s; CaNS 2 ranks for the same %lld steps %.0f s; ratio CaNS/ours %.2f\n",
+			wall, (long long)s.stepCount(), kCansNs2 * 1e-9 * cells * double(s.stepCount()),
+			kCansNs2 * 1e-9 * cells * double(s.stepCount()) / wall);
+		if (!out.empty())
+		{
+			writeCsv(out + "/tgv3d_energy.csv", {"t", "E", "minus_dEdt", "eps_resolved"}, rows);
+			std::printf("  wrote %s/tgv3d_energy.csv\n", out.c_str());
+		}
+	}
+	std::printf("\nload average after: %s\n", loadAverage().c_str());
+	return 0;
+}
