@@ -13,6 +13,8 @@
 
 #include "windborne/aero_plugin.h"
 #include "windborne/errors.h"
+#include "windborne/force_model.h"
+#include "windborne/wind_field.h"
 #include "world_test_context.h"
 
 namespace wb {
@@ -448,6 +450,25 @@ TEST(AeroPlugin, DebugDrawShowsForceArrow)
 	const btVector3 x = p.body()->getCenterOfMassPosition();
 	EXPECT_LT((rec.lines[0].first - x).length(), 1e-12);
 	EXPECT_LT((rec.lines[0].second - (x + btVector3(0, 1.0, 0))).length(), 1e-12);  // one chord, 1 m
+}
+
+
+// The registry's "none" model in a 20 m/s wind: pure ballistic motion.
+TEST(AeroPlugin, NoneModelIsBallistic)
+{
+	const std::unique_ptr<ForceModel> none = makeForceModel("none");
+	UniformWind wind(btVector3(20, 0, 0));
+	WorldTestContext ctx(none.get(), &wind, noGround());
+	PlateDef def = plateAt(btVector3(0, 100, 0));
+	def.v_WP = btVector3(-3, 12, 1);
+	def.q_WP = btQuaternion(btVector3(0, 0, 1), 0.6);
+	Plate& p = ctx.addPlate(def);
+	const double dt = 1.0 / 240;
+	ctx.run(dt, 240);
+	const btVector3 xe = eulerPosition(def.x_WP, def.v_WP, btVector3(0, -9.81, 0), dt, 240);
+	EXPECT_LT((p.body()->getCenterOfMassPosition() - xe).length(), 1e-11);
+	EXPECT_EQ(p.body()->getAngularVelocity(), btVector3(0, 0, 0));
+	EXPECT_EQ(ctx.plugin().lastLoad(0).F_W, btVector3(0, 0, 0));
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include <vector>
 
 #include "windborne/aero_plugin.h"
+#include "windborne/force_model.h"
+#include "windborne/wind_field.h"
 #include "world_test_context.h"
 
 namespace wb {
@@ -152,9 +154,15 @@ Flight flyBullet(ForceModel* model, const PlateDef& def, double U, double dt, do
 }
 
 // First-order convergence of the Bullet trajectory (semi-implicit Euler with per-substep
-// impulses) to an RK4 integration of the same QS2 equations: the error halves with dt.
+// impulses) to an RK4 integration of the same QS2 equations: the error halves with dt. Run with
+// the project's QS2 (registry "qs2") and with the restated model of this file.
 TEST(Trajectory, Qs2ConvergesAtFirstOrderToRk4)
 {
+	const std::unique_ptr<ForceModel> registryQs2 = makeForceModel("qs2");
+	TestQs2Model restated;
+	for (ForceModel* model : {registryQs2.get(), static_cast<ForceModel*>(&restated)})
+	{
+	SCOPED_TRACE(model->name());
 	const double U = 20, T = 1.0, alpha0 = 30 * M_PI / 180;
 	const PlateDef def = referencePlate(alpha0, 50);
 	const Plate3dof p{1.0, 1.0, 3.0, plateInertia(def.geometry, 3.0).z(), U};
@@ -164,15 +172,14 @@ TEST(Trajectory, Qs2ConvergesAtFirstOrderToRk4)
 	const State ref2 = rk4Reference(p, {0, 50, -alpha0, 0, 0, 0}, T, 2e-4);
 	EXPECT_LT(std::hypot(ref[0] - ref2[0], ref[1] - ref2[1]), 2e-4);
 
-	TestQs2Model model;
 	std::vector<double> err;
 	for (double dt : {1.0 / 120, 1.0 / 240, 1.0 / 480})
 	{
-		const Flight f = flyBullet(&model, def, U, dt, T);
+		const Flight f = flyBullet(model, def, U, dt, T);
 		err.push_back(std::hypot(f.x - ref[0], f.y - ref[1]) + std::fabs(f.theta - ref[2]));
 	}
-	std::printf("[measured] QS2 flight 1 s, |error| at dt = 1/120, 1/240, 1/480: %.3e %.3e %.3e, ratios %.3f %.3f\n",
-	            err[0], err[1], err[2], err[0] / err[1], err[1] / err[2]);
+	std::printf("[measured] %s flight 1 s, |error| at dt = 1/120, 1/240, 1/480: %.3e %.3e %.3e, ratios %.3f %.3f\n",
+	            model->name().c_str(), err[0], err[1], err[2], err[0] / err[1], err[1] / err[2]);
 	EXPECT_GT(err[0] / err[1], 1.7);
 	EXPECT_LT(err[0] / err[1], 2.3);
 	EXPECT_GT(err[1] / err[2], 1.7);
@@ -181,16 +188,17 @@ TEST(Trajectory, Qs2ConvergesAtFirstOrderToRk4)
 	// the flight really moved and turned (the comparison is not trivial)
 	EXPECT_GT(ref[0], 2.0);
 	EXPECT_GT(std::fabs(ref[2] + alpha0), 1.0);
+	}
 }
 
-// Substep invariance with the state-dependent QS2 load.
+// Substep invariance with the state-dependent QS2 load (the project's model).
 TEST(Trajectory, Qs2SubstepInvariance)
 {
-	TestQs2Model model;
-	test::ConstantWind wind(btVector3(20, 0, 0));
+	const std::unique_ptr<ForceModel> model = makeForceModel("qs2");
+	UniformWind wind(btVector3(20, 0, 0));
 	const PlateDef def = referencePlate(30 * M_PI / 180, 50);
-	test::WorldTestContext a(&model, &wind, flightOptions());
-	test::WorldTestContext b(&model, &wind, flightOptions());
+	test::WorldTestContext a(model.get(), &wind, flightOptions());
+	test::WorldTestContext b(model.get(), &wind, flightOptions());
 	Plate& pa = a.addPlate(def);
 	Plate& pb = b.addPlate(def);
 	for (int i = 0; i < 120; ++i)
@@ -238,10 +246,10 @@ double pinnedAutorotation(ForceModel* model, double omegaStar0)
 // section-4 Cbar_M); from 0.3 (driven) and from 1.5 (damped) the plate settles there.
 TEST(Trajectory, Qs2FreeAutorotationSettlesAtIversenRate)
 {
-	TestQs2Model model;
+	const std::unique_ptr<ForceModel> model = makeForceModel("qs2");
 	for (double w0 : {0.3, 1.5})
 	{
-		const double ws = pinnedAutorotation(&model, w0);
+		const double ws = pinnedAutorotation(model.get(), w0);
 		std::printf("[measured] pinned QS2 plate from omega* = %.2f: cycle-averaged omega* = %.4f\n", w0, ws);
 		EXPECT_NEAR(ws, 0.75, 0.05) << "from omega* = " << w0;
 	}
@@ -260,7 +268,7 @@ std::vector<std::array<double, 3>> dimensionlessFlight(ForceModel* model, double
 	def.geometry.width = 1.0 * s;
 	def.geometry.thickness = 0.0254 * s;
 	def.mass = 3.0 * s * s * s;
-	test::ConstantWind wind(btVector3(U, 0, 0));
+	UniformWind wind(btVector3(U, 0, 0));
 	test::WorldTestContext ctx(model, &wind, flightOptions());
 	Plate& p = ctx.addPlate(def);
 	double theta = chordAngle(p.body(), 0);
@@ -278,7 +286,8 @@ std::vector<std::array<double, 3>> dimensionlessFlight(ForceModel* model, double
 
 TEST(Trajectory, Qs2TachikawaSimilarity)
 {
-	TestQs2Model model;
+	const std::unique_ptr<ForceModel> qs2 = makeForceModel("qs2");
+	ForceModel& model = *qs2;
 	const double alpha0 = 40 * M_PI / 180;
 	const auto a = dimensionlessFlight(&model, 1.0, alpha0);
 	// L = 0.25 m in 10 m/s (exact binary scaling) and L = 0.3 m in 10.95 m/s (round-off visible)
@@ -300,13 +309,70 @@ TEST(Trajectory, Qs2TachikawaSimilarity)
 	const auto heavy = [&] {
 		PlateDef def = referencePlate(alpha0, 10.0);
 		def.mass = 6.0;
-		test::ConstantWind wind(btVector3(20, 0, 0));
+		UniformWind wind(btVector3(20, 0, 0));
 		test::WorldTestContext ctx(&model, &wind, flightOptions());
 		Plate& p = ctx.addPlate(def);
 		ctx.run(1.0 / 240, int(a.size()));
 		return kG * p.body()->getCenterOfMassPosition().x() / 400.0;
 	}();
 	EXPECT_GT(std::fabs(heavy - a.back()[0]), 0.05);
+}
+
+
+// Full flights of three seed initial angles (autorotation 30 deg, transition 55 deg, flutter 90
+// deg) with the project's QS2 equal the restated QS2 of this file: the registry model implements
+// qs-models.md as written.
+TEST(Trajectory, Qs2MatchesRestatedSpecification)
+{
+	const std::unique_ptr<ForceModel> qs2 = makeForceModel("qs2");
+	TestQs2Model restated;
+	for (double alpha0deg : {30.0, 55.0, 90.0})
+	{
+		const PlateDef def = referencePlate(alpha0deg * M_PI / 180, 20);
+		const Flight a = flyBullet(qs2.get(), def, 20, 1.0 / 240, 2.0);
+		const Flight b = flyBullet(&restated, def, 20, 1.0 / 240, 2.0);
+		EXPECT_NEAR(a.x, b.x, 1e-8) << alpha0deg;
+		EXPECT_NEAR(a.y, b.y, 1e-8) << alpha0deg;
+		EXPECT_NEAR(a.theta, b.theta, 1e-8) << alpha0deg;
+	}
+}
+
+// QS3D in planar motion equals QS1 to rounding (qs-models.md section 5): a 6DOF QS3D plate
+// started in the XY plane with no out-of-plane perturbation against a 3DOF QS1 plate, 2 s.
+TEST(Trajectory, Qs3dEqualsQs1InPlanarFlight)
+{
+	const std::unique_ptr<ForceModel> qs1 = makeForceModel("qs1");
+	const std::unique_ptr<ForceModel> qs3d = makeForceModel("qs3d");
+	UniformWind wind(btVector3(20, 0, 0));
+	for (double alpha0deg : {30.0, 55.0, 90.0, -40.0})
+	{
+		SCOPED_TRACE(testing::Message() << "alpha0 = " << alpha0deg << " deg");
+		const PlateDef d1 = referencePlate(alpha0deg * M_PI / 180, 30);
+		PlateDef d3 = d1;
+		d3.planar = false;
+		test::WorldTestContext c1(qs1.get(), &wind, flightOptions());
+		test::WorldTestContext c3(qs3d.get(), &wind, flightOptions());
+		Plate& p1 = c1.addPlate(d1);
+		Plate& p3 = c3.addPlate(d3);
+		EXPECT_EQ(p3.body()->getLinearFactor(), btVector3(1, 1, 1));  // really 6DOF
+		double worst = 0, th1 = chordAngle(p1.body(), 0), th3 = th1;
+		for (int k = 0; k < 480; ++k)
+		{
+			c1.step(1.0 / 240);
+			c3.step(1.0 / 240);
+			th1 = chordAngle(p1.body(), th1);
+			th3 = chordAngle(p3.body(), th3);
+			worst = std::max(worst, (p1.body()->getCenterOfMassPosition() - p3.body()->getCenterOfMassPosition()).length());
+			worst = std::max(worst, std::fabs(th1 - th3));
+		}
+		std::printf("[measured] QS3D vs QS1 planar flight alpha0 = %.0f deg: max |difference| = %.2e over 2 s\n",
+		            alpha0deg, worst);
+		EXPECT_LT(worst, 1e-9);
+		EXPECT_EQ(p3.body()->getCenterOfMassPosition().z(), 0.0);
+		EXPECT_EQ(p3.body()->getAngularVelocity().x(), 0.0);
+		EXPECT_EQ(p3.body()->getAngularVelocity().y(), 0.0);
+		EXPECT_GT(p1.body()->getCenterOfMassPosition().x(), 5.0);  // a real flight
+	}
 }
 
 }  // namespace
