@@ -351,6 +351,7 @@ std::string sourceDir()
 
 int main(int argc, char** argv)
 {
+	std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress is visible when piped to a file
 	int n = 256, steadyN = 128, threads = 1;
 	double re = 100.0, dt = 0.002, steadyTime = 20.0;
 	long steps = 200;

@@ -105,6 +105,7 @@ Timing timeSteps(int n, int threads, int steps, int repeats)
 
 int main(int argc, char** argv)
 {
+	std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress is visible when piped to a file
 	int n = 128, steps = 5, repeats = 3;
 	bool full = false;
 	std::string out;
