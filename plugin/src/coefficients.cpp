@@ -153,7 +153,8 @@ StaticPlateLoad staticPlateLoad(const btVector3& Wv_W, const btMatrix3x3& R_WP, 
 	// section 3 vector form: F_N = q A C_N sgn(Wv.n) n
 	const double cn = normalForceCoefficientAbsSin(out.sinA, cn90);
 	out.F_W = (q * g.area() * cn * sgn(Wn)) * n;
-	if (ip > 0)
+	// no in-plane part (wind along the normal, to rounding): r_cp = 0
+	if (ip > 1e-12 * V)
 	{
 		// centre of pressure e u_up toward the upwind edge; chord of the planform along u_up
 		const btVector3 u_up = inPlane * (-1.0 / ip);

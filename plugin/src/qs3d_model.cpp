@@ -25,9 +25,22 @@ AeroLoad Qs3dModel::load(const PlateGeometry& g, const BodyState& s, const btVec
 	out.F_W = st.F_W;
 	out.M_W = st.M_W;
 
-	// rotation part about the spin component normal to the wind (section 5)
-	const btVector3 omega_r = s.w_WP - s.w_WP.dot(w) * w;
-	const double wr = omega_r.length();
+	// rotation part (section 5): the spin that tumbles the plate, normal to the wind
+	btVector3 omega_r = s.w_WP - s.w_WP.dot(w) * w;
+	if (m_p.qs3d_spin_axis == Qs3dSpinAxis::Spanwise)
+	{
+		// spanwise axis a = w x n / |w x n|; exactly broadside every in-plane axis tumbles
+		const btVector3 wn = w.cross(s.R_WP.getColumn(1));
+		const double wnl = wn.length();
+		if (wnl > 1e-12)
+		{
+			const btVector3 a = wn / wnl;
+			omega_r = s.w_WP.dot(a) * a;
+		}
+	}
+	// a remainder at rounding level of |omega| is no spin (sgn(omega) would jump on noise)
+	double wr = omega_r.length();
+	if (wr <= 1e-12 * s.w_WP.length()) wr = 0;
 	const double omegaStar = wr * g.length / std::max(V, kOmegaStarSpeedFloor);
 	const RotatingValues r = m_p.rotating.at(omegaStar);
 	const double qA = 0.5 * air_density * V * V * g.area();

@@ -69,7 +69,8 @@ double meanStaticDrag(double cn90 = kCn90Default);
 // Vector form of the static load on a rectangular plate (section 3, the QS3D static part):
 // F_N = q A C_N sgn(Wv.n) n applied at r_cp = e u_up, M = r_cp x F_N, where n is the plate normal
 // (body y), u_up the unit in-plane vector toward the upwind edge (minus the in-plane part of Wv,
-// normalised) and e uses the planform chord along u_up. Wind along the normal: r_cp = 0.
+// normalised) and e uses the planform chord along u_up. Wind along the normal (in-plane part
+// below 1e-12 V): r_cp = 0.
 struct StaticPlateLoad {
 	btVector3 F_W{0, 0, 0};     // [N]
 	btVector3 M_W{0, 0, 0};     // about the centroid [N m]

@@ -6,6 +6,18 @@
 
 namespace wb {
 
+// Which part of the angular velocity drives QS3D's rotating-plate terms (docs/models/qs3d.md).
+enum class Qs3dSpinAxis {
+	// default: the projection on the spanwise axis a = (w x n)/|w x n|, the only axis whose spin
+	// changes the angle of attack at first order; spin about the normal and about the wind get no
+	// rotating-plate load. Exactly broadside (w parallel to n) every in-plane axis is such an
+	// axis and omega_r = omega - (omega.w) w.
+	Spanwise,
+	// qs-models.md section 5 taken literally: omega_r = omega - (omega.w) w. Spin about the
+	// normal then gets a Magnus lift and a driving moment unless the wind is along the normal.
+	WindNormal,
+};
+
 // Definition struct of a quasi-steady model. Defaults: the square plate of the seed.
 struct QsParams {
 	// broadside normal-force coefficient C_N90 [-]: 1.17 square plate (Hoerner), 1.98 2D strip;
@@ -14,6 +26,8 @@ struct QsParams {
 	// cycle-mean / rms coefficients of a rotating plate (qs-models.md section 4); default the
 	// ESTIMATE fits, replace with a table (RotatingCoefficients::fromCsv)
 	RotatingCoefficients rotating;
+	// QS3D only (ignored by the planar models, where both choices coincide)
+	Qs3dSpinAxis qs3d_spin_axis = Qs3dSpinAxis::Spanwise;
 };
 using Qs1Params = QsParams;
 using Qs2Params = QsParams;
