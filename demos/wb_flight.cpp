@@ -56,7 +56,7 @@ Canvas flightPlot(const FlightConfig& c, const FlightResult& r)
 	cv.text(12, 8, head, {0, 0, 0}, 2);
 	std::snprintf(head, sizeof head, "K = %.3f, Fr_L = %.3f, D = %.3f, flight time %.3f s (%s); coefficients: %s%s", r.K,
 	              r.Fr_L, r.D, r.flight_time, r.landed ? "landed" : "still flying", r.coefficients_source.c_str(),
-	              r.coefficients_estimate ? " (ESTIMATE)" : "");
+	              r.coefficients_estimate && r.coefficients_source.find("ESTIMATE") == std::string::npos ? " (ESTIMATE)" : "");
 	cv.text(12, 32, head, {60, 60, 60}, 1);
 	const int pw = W / 2, ph = (H - top) / 2;
 
@@ -77,7 +77,7 @@ Canvas flightPlot(const FlightConfig& c, const FlightResult& r)
 	p2.series.push_back({t, ws, kRed, 1, false, "|omega*|", {}});
 	std::vector<double> ax{0, t.empty() ? 1.0 : t.back()}, ay{0.75, 0.75};
 	p2.series.push_back({ax, ay, kGrey, 1, true, "autorotation 0.75 (Iversen 1979)", {}});
-	p2.legend = LegendCorner::TopLeft;
+	p2.legend = LegendCorner::TopRight;
 	drawPlot(cv, pw, top, pw, ph, p2);
 
 	Plot p3;

@@ -12,6 +12,8 @@
 #include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
 
 #include "cli.h"
+#include "windborne/coefficients.h"
+#include "windborne/dimensionless.h"
 #include "windborne/errors.h"
 #include "windborne/flight_mode.h"
 #include "windborne/force_model.h"
@@ -21,7 +23,7 @@ namespace wb {
 
 namespace {
 
-constexpr double kG = 9.81;              // [m/s^2], qs-models.md section 1
+constexpr double kG = kGravity;          // [m/s^2], qs-models.md section 1
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 constexpr double kMaxSteps = 1e7;        // memory bound on duration / dt
@@ -55,12 +57,21 @@ struct CoefficientInfo {
 	bool estimate = true;
 };
 
-// TODO(b1): switch to windborne/coefficients.h (RotatingCoefficients::source/isEstimate) when it lands
+// the rotating-plate table in use (windborne/coefficients.h); a file is parsed here, so its
+// errors (with the line number) come before the flight
 CoefficientInfo coefficientInfo(const FlightConfig& c)
 {
-	if (c.model == "none") return {"none (no aerodynamic load)", false};
-	if (c.coefficients.empty()) return {"ESTIMATE defaults, qs-models.md section 4", true};
-	return {c.coefficients, false};
+	if (c.coefficients.empty()) {
+		if (c.model == "none") return {"not used (model none)", false};
+		const RotatingCoefficients rc;
+		return {rc.source(), rc.isEstimate()};
+	}
+	try {
+		const RotatingCoefficients rc = RotatingCoefficients::fromCsv(c.coefficients);
+		return {rc.source(), rc.isEstimate()};
+	} catch (const InputError& e) {
+		throw InputError("--coefficients = '" + c.coefficients + "': " + e.what());
+	}
 }
 
 struct Dimensionless {
@@ -70,9 +81,8 @@ struct Dimensionless {
 // qs-models.md section 1: K = rho U^2 A / (2 m g), Fr_L = U / sqrt(g L), D = m L^2 / Izz
 Dimensionless dimensionlessGroups(const FlightConfig& c, double Izz)
 {
-	const double A = c.geometry.area();
-	return {c.air_density * c.wind * c.wind * A / (2.0 * c.mass * kG), c.wind / std::sqrt(kG * c.geometry.length),
-	        c.mass * c.geometry.length * c.geometry.length / Izz};
+	return {tachikawaNumber(c.air_density, c.wind, c.geometry.area(), c.mass), froudeNumber(c.wind, c.geometry.length),
+	        inertiaParameter(c.mass, c.geometry.length, Izz)};
 }
 
 // the classifier of windborne/flight_mode.h over the flight up to the impact state
@@ -120,9 +130,15 @@ void validateFlightConfig(const FlightConfig& c)
 	requireInRange("mass", c.mass, Range::positive(), "kg");
 	requireInRange("air-density", c.air_density, Range::positive(), "kg/m^3");
 	// the plate must start clear of the ground: above its thickness and its lowest point
-	requireInRange("height", c.height, Range::above(std::max(c.geometry.thickness, lowestPointDepth(c))), "m");
+	const Range heightRange = Range::above(std::max(c.geometry.thickness, lowestPointDepth(c)));
+	if (!heightRange.contains(c.height))
+		throw InputError("--height = " + formatNumber(c.height) + " m is out of range: " + heightRange.describe("m") +
+		                 " (above the thickness and the plate's lowest point at this --alpha0 and --yaw)");
 	requireInRange("duration", c.duration, Range::positive(), "s");
-	requireInRange("dt", c.dt, Range::open(0, maxStableDt(c)), "s");
+	const Range dtRange = Range::open(0, maxStableDt(c));
+	if (!dtRange.contains(c.dt))
+		throw InputError("--dt = " + formatNumber(c.dt) + " s is out of range: " + dtRange.describe("s") +
+		                 " (rotation guard |omega| dt < pi/4 with |omega| <= 4 V / L, V = max(U, sqrt(2 g H)))");
 	if (c.duration / c.dt > kMaxSteps)
 		throw InputError("--duration / --dt = " + formatNumber(c.duration / c.dt) +
 		                 " steps is out of range: must be <= " + formatNumber(kMaxSteps) + " steps");
@@ -143,12 +159,12 @@ double omegaStar(const FlightRow& r, const FlightConfig& c)
 
 double ktStar(double t, const FlightResult& r, const FlightConfig& c)
 {
-	return r.K * kG * t / c.wind;
+	return kScaledTime(r.K, t, c.wind);
 }
 
 double kxStar(double x, const FlightResult& r, const FlightConfig& c)
 {
-	return r.K * kG * x / (c.wind * c.wind);
+	return kScaledDistance(r.K, x, c.wind);
 }
 
 FlightResult runFlight(const FlightConfig& c)
@@ -156,6 +172,10 @@ FlightResult runFlight(const FlightConfig& c)
 	validateFlightConfig(c);
 	FlightResult res;
 	res.model = c.model;
+
+	const CoefficientInfo info = coefficientInfo(c);
+	res.coefficients_source = info.source;
+	res.coefficients_estimate = info.estimate;
 
 	// the force model (coefficient-file errors name --coefficients)
 	ForceModelOptions opt;
@@ -169,9 +189,6 @@ FlightResult runFlight(const FlightConfig& c)
 	}
 	if (model->planar() && c.yaw_deg != 0)
 		throw InputError("--yaw = " + formatNumber(c.yaw_deg) + " deg is out of range: must be 0 deg for the planar model " + c.model);
-	const CoefficientInfo info = coefficientInfo(c);
-	res.coefficients_source = info.source;
-	res.coefficients_estimate = info.estimate;
 
 	// the world: gravity, ground plane y = 0
 	btDefaultCollisionConfiguration config;
@@ -287,24 +304,9 @@ FlightResult runFlight(const FlightConfig& c)
 	return res;
 }
 
-// TODO(b1): delegate to windborne/dimensionless.h when it lands
-double linKxStar(double T)
-{
-	return T * T * (0.456 + T * (-0.148 + T * (0.024 - 0.0014 * T)));
-}
-
-double eq24KxStar(double T)
-{
-	// seed Eq 24, Table 1
-	const double num = T * (0.0174 + T * (0.0666 + T * (0.6404 + T * (0.0861 + T * 0.0030))));
-	const double den = 1.0 + T * (0.9675 + T * (0.5874 + T * (0.0926 + T * 0.0034)));
-	return num / den;
-}
-
-double linUOverU(double Kx)
-{
-	return 1.0 - std::exp(-std::sqrt(1.8 * std::max(Kx, 0.0)));
-}
+double linKxStar(double T) { return linFit(T); }
+double eq24KxStar(double T) { return eq24Fit(T); }
+double linUOverU(double Kx) { return linSpeedFit(std::max(Kx, 0.0)); }
 
 std::string trajectoryCsv(const FlightResult& r)
 {

@@ -103,8 +103,8 @@ double kxStar(double x, const FlightResult& r, const FlightConfig& c);
 double linKxStar(double Kt);
 double eq24KxStar(double Kt);
 double linUOverU(double Kx);
-constexpr double kLinSigmaKx = 0.134;
-constexpr double kLinSigmaU = 0.0814;
+constexpr double kLinSigmaKx = 0.134;   // = kLinFitSigma of windborne/dimensionless.h
+constexpr double kLinSigmaU = 0.0814;   // = kLinSpeedSigma
 
 // The trajectory CSV (header t,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,Fx,Fy,Fz,Mx,My,Mz), atomic.
 std::string trajectoryCsv(const FlightResult& r);

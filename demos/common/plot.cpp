@@ -48,26 +48,22 @@ Rgb tint(Rgb c, double t)
 
 std::vector<Rgb> palette(int n)
 {
+	// hue sweep from blue (240 deg) to red (0 deg), saturated, value 0.8 so lines stay visible on white
 	std::vector<Rgb> out;
 	for (int i = 0; i < n; ++i) {
-		// hue sweep from blue through green to red, moderate value so lines stay visible on white
-		const double h = (n > 1 ? static_cast<double>(i) / (n - 1) : 0.0) * 300.0;
-		const double s = 0.85, v = 0.8;
-		const double c = v * s, hp = std::fmod(h / 60.0, 6.0), xx = c * (1 - std::fabs(std::fmod(hp, 2.0) - 1));
+		const double h = 240.0 * (1.0 - (n > 1 ? static_cast<double>(i) / (n - 1) : 0.0));
+		const double v = 0.8, c = v * 0.9, hp = h / 60.0, xx = c * (1 - std::fabs(std::fmod(hp, 2.0) - 1));
 		double r = 0, g = 0, b = 0;
 		if (hp < 1) { r = c; g = xx; }
 		else if (hp < 2) { r = xx; g = c; }
 		else if (hp < 3) { g = c; b = xx; }
 		else if (hp < 4) { g = xx; b = c; }
-		else if (hp < 5) { r = xx; b = c; }
-		else { r = c; b = xx; }
+		else { r = xx; b = c; }
 		const double m = v - c;
-		// reversed so i = 0 is blue
-		out.push_back({static_cast<std::uint8_t>(std::lround((b + m) * 255)),
+		out.push_back({static_cast<std::uint8_t>(std::lround((r + m) * 255)),
 		               static_cast<std::uint8_t>(std::lround((g + m) * 255)),
-		               static_cast<std::uint8_t>(std::lround((r + m) * 255))});
+		               static_cast<std::uint8_t>(std::lround((b + m) * 255))});
 	}
-	std::reverse(out.begin(), out.end());
 	return out;
 }
 

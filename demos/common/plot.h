@@ -47,7 +47,7 @@ void drawPlot(Canvas& canvas, int x, int y, int w, int h, const Plot& plot);
 // A lighter tint of c (t = 0: c, t = 1: white), for bands.
 Rgb tint(Rgb c, double t);
 
-// A palette of n distinguishable colours (a hue sweep), for many thin series.
+// A palette of n colours sweeping the hue from blue (i = 0) to red (i = n - 1), for many thin series.
 std::vector<Rgb> palette(int n);
 
 }  // namespace wb

@@ -1,0 +1,327 @@
+// wb_flight run as a user would: output formats, initial state, physical consistency of the
+// summary, the ballistic closed form, and bad input (exit 2, one stderr line, no files).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "tool_runner.h"
+
+namespace wb {
+namespace {
+
+using testing_tools::Csv;
+using testing_tools::readCsv;
+using testing_tools::readJson;
+using testing_tools::runTool;
+using testing_tools::TempDir;
+using testing_tools::ToolRun;
+
+constexpr double kG = 9.81;
+constexpr double kPi = 3.14159265358979323846;
+const char* kHeader = "t,x,y,z,qw,qx,qy,qz,vx,vy,vz,wx,wy,wz,Fx,Fy,Fz,Mx,My,Mz";
+enum Col { T, X, Y, Z, QW, QX, QY, QZ, VX, VY, VZ, WX, WY, WZ, FX, FY, FZ, MX, MY, MZ };
+
+// quaternion (w, x, y, z) product a * b
+void qmul(const double a[4], const double b[4], double out[4])
+{
+	out[0] = a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3];
+	out[1] = a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2];
+	out[2] = a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1];
+	out[3] = a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0];
+}
+
+// rotates v by the unit quaternion q (w, x, y, z): q v q*
+void qrot(const double q[4], const double v[3], double out[3])
+{
+	const double p[4] = {0, v[0], v[1], v[2]}, qc[4] = {q[0], -q[1], -q[2], -q[3]};
+	double t[4], r[4];
+	qmul(q, p, t);
+	qmul(t, qc, r);
+	out[0] = r[1];
+	out[1] = r[2];
+	out[2] = r[3];
+}
+
+// one run that must succeed; returns the trajectory and summary
+struct Flight {
+	Csv csv;
+	Json summary;
+};
+
+Flight fly(const TempDir& dir, std::vector<std::string> args)
+{
+	const ToolRun r = runTool("wb_flight", args, dir);
+	EXPECT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_EQ(r.err, "");
+	Flight f;
+	f.csv = readCsv(dir.file("traj.csv"));
+	f.summary = readJson(dir.file("summary.json"));
+	return f;
+}
+
+// The default run writes the three default files; the CSV has the exact header, 20 cells per
+// row, and starts at t = 0 with the initial state: centroid (0, H, 0), at rest, q0 = q(+Z, -alpha0).
+TEST(FlightCli, DefaultRunCsvHeaderAndInitialState)
+{
+	TempDir dir("wb_flight_default");
+	const Flight f = fly(dir, {});
+	std::vector<std::string> e = dir.entries();
+	std::sort(e.begin(), e.end());
+	EXPECT_EQ(e, (std::vector<std::string>{"plot.png", "summary.json", "traj.csv"}));
+	EXPECT_EQ(f.csv.header, kHeader);
+	ASSERT_GT(f.csv.rows.size(), 100u);
+	for (std::size_t i = 0; i < f.csv.rows.size(); ++i) {
+		ASSERT_EQ(f.csv.cellCounts[i], 20u) << "row " << i;
+		for (double v : f.csv.rows[i]) ASSERT_TRUE(std::isfinite(v)) << "row " << i;
+	}
+	const std::vector<double>& r0 = f.csv.rows[0];
+	EXPECT_EQ(r0[T], 0.0);
+	EXPECT_EQ(r0[X], 0.0);
+	EXPECT_EQ(r0[Y], 10.0);
+	EXPECT_EQ(r0[Z], 0.0);
+	for (int k : {VX, VY, VZ, WX, WY, WZ}) EXPECT_EQ(r0[k], 0.0) << k;
+	// theta0 = -alpha0 = -30 deg about +Z: q = (cos(-15 deg), 0, 0, sin(-15 deg))
+	EXPECT_NEAR(r0[QW], std::cos(15 * kPi / 180), 1e-15);
+	EXPECT_NEAR(r0[QX], 0.0, 1e-15);
+	EXPECT_NEAR(r0[QY], 0.0, 1e-15);
+	EXPECT_NEAR(r0[QZ], -std::sin(15 * kPi / 180), 1e-15);
+	// rows one step apart, strictly increasing time
+	for (std::size_t i = 1; i + 1 < f.csv.rows.size(); ++i) EXPECT_NEAR(f.csv.rows[i][T], i * 1e-3, 1e-9);
+	// the PNG exists and has its signature and the documented size (1200 x 900)
+	const std::string png = testing_tools::readText(dir.file("plot.png"));
+	ASSERT_GT(png.size(), 24u);
+	EXPECT_EQ(png.substr(1, 3), "PNG");
+	auto be32 = [&](std::size_t o) {
+		return (unsigned(std::uint8_t(png[o])) << 24) | (unsigned(std::uint8_t(png[o + 1])) << 16) |
+		       (unsigned(std::uint8_t(png[o + 2])) << 8) | unsigned(std::uint8_t(png[o + 3]));
+	};
+	EXPECT_EQ(be32(16), 1200u);
+	EXPECT_EQ(be32(20), 900u);
+}
+
+// The load of the t = 0 row is the QS2 load of the plate at rest (qs-models.md section 5, Eqs 26-28
+// with the section-4 ESTIMATE defaults at omega* = 0): alpha = alpha0 = +30 deg (theta0 = -30 deg,
+// beta = 0), q = rho U^2 / 2 = 245 Pa,
+// C_D = 0.63 - sqrt(2) 0.41 cos(2 alpha), C_L = sqrt(2) 0.49 sin(2 alpha), C_M = -sqrt(2) 0.0625 sin(2 alpha).
+// Drag along +X, lift along Z x w = +Y: upward for alpha0 > 0 (section 2).
+TEST(FlightCli, FirstRowLoadIsTheQs2LoadOfTheInitialState)
+{
+	TempDir dir("wb_flight_load");
+	const Flight f = fly(dir, {"--duration", "0.01"});
+	ASSERT_GE(f.csv.rows.size(), 2u);
+	const std::vector<double>& r0 = f.csv.rows[0];
+	const double a = 30 * kPi / 180, qA = 0.5 * 1.225 * 400 * 1.0;
+	const double cd = 0.63 - std::sqrt(2.0) * 0.41 * std::cos(2 * a);
+	const double cl = std::sqrt(2.0) * 0.49 * std::sin(2 * a);
+	const double cm = -std::sqrt(2.0) * 0.0625 * std::sin(2 * a);
+	EXPECT_NEAR(r0[FX], qA * cd, 1e-9 * qA);
+	EXPECT_NEAR(r0[FY], qA * cl, 1e-9 * qA);
+	EXPECT_NEAR(r0[MZ], qA * 1.0 * cm, 1e-9 * qA);
+	EXPECT_GT(r0[FY], 0.0);  // upward lift
+	EXPECT_EQ(r0[FZ], 0.0);
+	// the velocity after the first step is (F + m g) dt / m (one symplectic Euler step)
+	const std::vector<double>& r1 = f.csv.rows[1];
+	EXPECT_NEAR(r1[VX], r0[FX] * 1e-3 / 3.0, 1e-12);
+	EXPECT_NEAR(r1[VY], (r0[FY] - 3.0 * kG) * 1e-3 / 3.0, 1e-12);
+	// the run stopped by duration: not landed, impact null, flight_time = duration
+	EXPECT_FALSE(f.summary["landed"].asBool());
+	EXPECT_TRUE(f.summary["impact"].isNull());
+	EXPECT_NEAR(f.summary["flight_time"].asNumber(), 0.01, 1e-12);
+	EXPECT_NEAR(f.csv.rows.back()[T], 0.01, 1e-12);
+}
+
+// Summary keys and values: the reference plate's groups (qs-models.md section 1: K = 8.33,
+// Fr_L = 6.39, D = 11.99), flight_time = impact t, and the impact energy and momentum equal
+// m |v|^2 / 2 + w.I w / 2 and m |v| of the CSV row at the impact time.
+TEST(FlightCli, SummaryIsPhysicallyConsistent)
+{
+	TempDir dir("wb_flight_summary");
+	const Flight f = fly(dir, {"--alpha0", "60"});
+	const Json& s = f.summary;
+	for (const char* k : {"K", "Fr_L", "D", "flight_time", "landed", "impact", "flight_mode", "omega_star_mean", "model",
+	                      "coefficients", "inputs"})
+		EXPECT_TRUE(s.has(k)) << k;
+	EXPECT_NEAR(s["K"].asNumber(), 8.33, 0.01);
+	EXPECT_NEAR(s["Fr_L"].asNumber(), 6.39, 0.005);
+	EXPECT_NEAR(s["D"].asNumber(), 11.99, 0.005);
+	EXPECT_EQ(s["model"].asString(), "qs2");
+	EXPECT_TRUE(s["coefficients"]["estimate"].asBool());
+	ASSERT_TRUE(s["landed"].asBool());
+	const Json& im = s["impact"];
+	for (const char* k : {"t", "x", "y", "z", "speed", "kinetic_energy", "momentum"}) EXPECT_TRUE(im.has(k)) << k;
+	EXPECT_EQ(s["flight_time"].asNumber(), im["t"].asNumber());
+	const std::string mode = s["flight_mode"].asString();
+	EXPECT_TRUE(mode == "flutter" || mode == "transition" || mode == "autorotation" || mode == "spin3d" ||
+	            mode == "undetermined")
+	    << mode;
+	EXPECT_GE(s["omega_star_mean"].asNumber(), 0.0);
+
+	// the row at the impact time holds the impact state
+	const std::vector<double>* row = nullptr;
+	for (const auto& r : f.csv.rows)
+		if (r[T] == im["t"].asNumber()) row = &r;
+	ASSERT_NE(row, nullptr);
+	const std::vector<double>& r = *row;
+	EXPECT_EQ(im["x"].asNumber(), r[X]);
+	EXPECT_EQ(im["y"].asNumber(), r[Y]);
+	const double m = 3.0, L = 1.0, W = 1.0, th = 0.0254;
+	const double speed = std::sqrt(r[VX] * r[VX] + r[VY] * r[VY] + r[VZ] * r[VZ]);
+	EXPECT_NEAR(im["speed"].asNumber(), speed, 1e-12 * speed);
+	EXPECT_NEAR(im["momentum"].asNumber(), m * speed, 1e-12 * m * speed);
+	// rotational energy in the body frame: w_P = R^T w_W, I = m/12 (t^2+W^2, L^2+W^2, L^2+t^2)
+	const double q[4] = {r[QW], r[QX], r[QY], r[QZ]}, qc[4] = {r[QW], -r[QX], -r[QY], -r[QZ]};
+	const double w[3] = {r[WX], r[WY], r[WZ]};
+	double wP[3];
+	qrot(qc, w, wP);
+	const double I[3] = {m * (th * th + W * W) / 12, m * (L * L + W * W) / 12, m * (L * L + th * th) / 12};
+	const double ke = 0.5 * m * speed * speed + 0.5 * (I[0] * wP[0] * wP[0] + I[1] * wP[1] * wP[1] + I[2] * wP[2] * wP[2]);
+	EXPECT_NEAR(im["kinetic_energy"].asNumber(), ke, 1e-9 * ke);
+	// it landed: the lowest corner is within a step's travel of the ground
+	(void)q;
+	EXPECT_LT(im["y"].asNumber(), 10.0);
+	EXPECT_GT(im["x"].asNumber(), 0.0);  // carried downwind
+}
+
+// --every N keeps steps 0, N, 2N, ... and the final state; the kept rows equal those of --every 1.
+TEST(FlightCli, EveryNthStepAndFinalRow)
+{
+	TempDir d1("wb_flight_every1"), d7("wb_flight_every7");
+	const Flight a = fly(d1, {"--duration", "0.5"});
+	const Flight b = fly(d7, {"--duration", "0.5", "--every", "7"});
+	const long steps = static_cast<long>(a.summary["steps"].asNumber());
+	ASSERT_EQ(a.csv.rows.size(), static_cast<std::size_t>(steps + 1));
+	const std::size_t expected = static_cast<std::size_t>(steps / 7 + 1 + (steps % 7 != 0 ? 1 : 0));
+	ASSERT_EQ(b.csv.rows.size(), expected);
+	for (std::size_t i = 0; i + 1 < b.csv.rows.size(); ++i) EXPECT_EQ(b.csv.rows[i], a.csv.rows[7 * i]) << i;
+	EXPECT_EQ(b.csv.rows.back(), a.csv.rows.back());
+}
+
+// --model none is ballistic: no aerodynamic load, no rotation, no drift, and the first contact
+// comes when the lowest point, (L/2)|sin alpha0| + (t/2)|cos alpha0| below the centroid, reaches
+// the ground: t_fall = sqrt(2 (H - d) / g), within 2 dt (symplectic Euler and contact detection).
+TEST(FlightCli, BallisticFallTimeMatchesClosedForm)
+{
+	for (double alpha0 : {0.0, 30.0, 90.0}) {
+		TempDir dir("wb_flight_ballistic");
+		const double H = 5.0, dt = 1e-3;
+		const Flight f = fly(dir, {"--model", "none", "--alpha0", std::to_string(alpha0), "--height", "5"});
+		const double a = alpha0 * kPi / 180;
+		const double d = 0.5 * std::fabs(std::sin(a)) + 0.5 * 0.0254 * std::fabs(std::cos(a));
+		const double tFall = std::sqrt(2 * (H - d) / kG);
+		ASSERT_TRUE(f.summary["landed"].asBool()) << alpha0;
+		EXPECT_NEAR(f.summary["flight_time"].asNumber(), tFall, 2 * dt) << alpha0;
+		EXPECT_EQ(f.summary["impact"]["x"].asNumber(), 0.0);
+		EXPECT_NEAR(f.summary["impact"]["speed"].asNumber(), kG * tFall, 2 * kG * dt);
+		EXPECT_EQ(f.summary["omega_star_mean"].asNumber(), 0.0);
+		for (std::size_t i = 0; i + 1 < f.csv.rows.size(); ++i) {
+			const std::vector<double>& r = f.csv.rows[i];
+			for (int k : {FX, FY, FZ, MX, MY, MZ, WX, WY, WZ, VX, VZ}) ASSERT_EQ(r[k], 0.0) << "row " << i << " col " << k;
+		}
+	}
+}
+
+// In 3D the yaw turns the pitched plate about world +Y: q0 = q(+Y, yaw) q(+Z, -alpha0).
+TEST(FlightCli, YawedInitialOrientationForQs3d)
+{
+	TempDir dir("wb_flight_yaw");
+	const Flight f = fly(dir, {"--model", "qs3d", "--alpha0", "20", "--yaw", "35", "--duration", "0.05"});
+	const double h1 = -10 * kPi / 180, h2 = 17.5 * kPi / 180;
+	const double qz[4] = {std::cos(h1), 0, 0, std::sin(h1)}, qy[4] = {std::cos(h2), 0, std::sin(h2), 0};
+	double q[4];
+	qmul(qy, qz, q);
+	const std::vector<double>& r0 = f.csv.rows.at(0);
+	for (int k = 0; k < 4; ++k) EXPECT_NEAR(r0[QW + k], q[k], 1e-15) << k;
+	// the plate normal (body y) is in world the image of +Y: check one consequence, it leans downwind
+	const double ey[3] = {0, 1, 0};
+	double n[3];
+	qrot(q, ey, n);
+	EXPECT_GT(n[0], 0.0);
+}
+
+// Each bad input: exit 2, exactly one line on stderr naming the option, and no files at all.
+TEST(FlightCli, BadInputExitsTwoWithOneLineAndNoFiles)
+{
+	const std::string badCoeffPath = "bad_coefficients.txt";
+	struct Case {
+		std::vector<std::string> args;
+		std::string mustName;
+	};
+	const std::vector<Case> cases = {
+	    {{"--length", "0"}, "--length"},
+	    {{"--width", "-1"}, "--width"},
+	    {{"--thickness", "0"}, "--thickness"},
+	    {{"--mass", "-3"}, "--mass"},
+	    {{"--mass", "nan"}, "--mass"},
+	    {{"--mass", "3kg"}, "--mass"},
+	    {{"--wind", "0"}, "--wind"},
+	    {{"--air-density", "inf"}, "--air-density"},
+	    {{"--model", "qs9"}, "model"},
+	    {{"--coefficients", "does_not_exist.csv"}, "--coefficients"},
+	    {{"--dt", "0.01"}, "--dt"},         // (pi/4) / (4 * 20 / 1) = 9.8e-3 s
+	    {{"--dt", "0"}, "--dt"},
+	    {{"--every", "0"}, "--every"},
+	    {{"--every", "1.5"}, "--every"},
+	    {{"--duration", "0"}, "--duration"},
+	    {{"--duration", "-1"}, "--duration"},
+	    {{"--height", "0.02"}, "--height"},  // below the thickness
+	    {{"--height", "0.3", "--alpha0", "90"}, "--height"},  // broadside plate would start in the ground
+	    {{"--alpha0", "181"}, "--alpha0"},
+	    {{"--alpha0", "-180.5"}, "--alpha0"},
+	    {{"--yaw", "10"}, "--yaw"},          // qs2 is planar
+	    {{"--yaw", "10", "--model", "qs1"}, "--yaw"},
+	    {{"--bogus", "1"}, "--bogus"},
+	    {{"--mass"}, "--mass"},
+	    {{"positional"}, "positional"},
+	    {{"--out", "no_such_dir/traj.csv"}, "--out"},
+	    {{"--plot", "no_such_dir/plot.png"}, "--plot"},
+	    {{"--summary", "traj.csv"}, "--summary"},
+	};
+	for (const Case& c : cases) {
+		TempDir dir("wb_flight_bad");
+		const ToolRun r = runTool("wb_flight", c.args, dir);
+		std::string argText;
+		for (const std::string& a : c.args) argText += a + " ";
+		EXPECT_EQ(r.exitCode, 2) << argText << "\n" << r.err;
+		ASSERT_FALSE(r.err.empty()) << argText;
+		EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << argText << "\n" << r.err;
+		EXPECT_EQ(r.err.back(), '\n') << argText;
+		EXPECT_NE(r.err.find(c.mustName), std::string::npos) << argText << "\n" << r.err;
+		EXPECT_TRUE(dir.entries().empty()) << argText << ": left " << dir.entries().size() << " file(s)";
+	}
+}
+
+// An unparsable coefficient table is rejected naming the option and the line, and nothing is written.
+TEST(FlightCli, UnparsableCoefficientFileNamesTheLine)
+{
+	TempDir dir("wb_flight_badcoef");
+	{
+		std::ofstream out(dir.file("coef.csv"));
+		out << "omega_star,CD_mean,CL_mean,CM_mean,CD_rms,CL_rms,CM_rms\n"
+		    << "0,0.63,0,0.04,0.75,0.49,0.0745\n"
+		    << "0.5,0.9,zero,0.03,1.0,0.7,0.07\n";
+	}
+	const ToolRun r = runTool("wb_flight", {"--coefficients", "coef.csv"}, dir);
+	EXPECT_EQ(r.exitCode, 2) << r.err;
+	EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+	EXPECT_NE(r.err.find("--coefficients"), std::string::npos) << r.err;
+	EXPECT_NE(r.err.find("line 3"), std::string::npos) << r.err;  // the bad line
+	EXPECT_EQ(dir.entries(), std::vector<std::string>{"coef.csv"});
+}
+
+TEST(FlightCli, HelpPrintsUsageAndWritesNothing)
+{
+	TempDir dir("wb_flight_help");
+	const ToolRun r = runTool("wb_flight", {"--help"}, dir);
+	EXPECT_EQ(r.exitCode, 0);
+	for (const char* o : {"--model", "--alpha0", "--yaw", "--wind", "--length", "--width", "--thickness", "--mass",
+	                      "--air-density", "--height", "--dt", "--duration", "--every", "--coefficients", "--out",
+	                      "--summary", "--plot"})
+		EXPECT_NE(r.out.find(o), std::string::npos) << o;
+	EXPECT_TRUE(dir.entries().empty());
+}
+
+}  // namespace
+}  // namespace wb
