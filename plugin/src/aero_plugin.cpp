@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include <BulletCollision/BroadphaseCollision/btDispatcher.h>
@@ -103,6 +105,19 @@ void checkRotation(int index, double t, const btVector3& w_W, double dt, const c
 		  << " rad (Bullet's ANGULAR_MOTION_THRESHOLD distorts larger rotations); reduce dt";
 		simulationFail(index, t, s.str());
 	}
+}
+
+// installed plugins by world: the pre-tick callback does not trust the shared user-info pointer
+std::mutex& registryMutex()
+{
+	static std::mutex m;
+	return m;
+}
+
+std::map<const btDynamicsWorld*, AeroPlugin*>& registry()
+{
+	static std::map<const btDynamicsWorld*, AeroPlugin*> r;
+	return r;
 }
 
 }  // namespace
@@ -213,6 +228,12 @@ void AeroPlugin::install(btDiscreteDynamicsWorld* world)
 		throw InputError("world = null is out of range: install needs a btDiscreteDynamicsWorld");
 	if (m_world != nullptr)
 		throw InputError("AeroPlugin is already installed in a world (one plugin per world; call uninstall first)");
+	{
+		std::lock_guard<std::mutex> lock(registryMutex());
+		if (registry().count(world))
+			throw InputError("world already has an installed AeroPlugin (one plugin per world: it has one pre-tick slot)");
+		registry()[world] = this;
+	}
 	m_world = world;
 	// the single pre-tick slot and the shared user-info pointer (bullet-notes 1.3)
 	world->setInternalTickCallback(&AeroPlugin::preTick, this, true);
@@ -222,18 +243,27 @@ void AeroPlugin::install(btDiscreteDynamicsWorld* world)
 void AeroPlugin::uninstall()
 {
 	if (m_world == nullptr) return;
-	if (m_world->getWorldUserInfo() == this)
-		m_world->setInternalTickCallback(nullptr, nullptr, true);
+	{
+		std::lock_guard<std::mutex> lock(registryMutex());
+		registry().erase(m_world);
+	}
+	m_world->setInternalTickCallback(nullptr, m_world->getWorldUserInfo() == this ? nullptr : m_world->getWorldUserInfo(),
+	                                 true);
 	m_world->removeAction(this);
 	m_world = nullptr;
 }
 
 void AeroPlugin::preTick(btDynamicsWorld* world, btScalar dt)
 {
-	AeroPlugin* self = static_cast<AeroPlugin*>(world->getWorldUserInfo());
+	AeroPlugin* self = nullptr;
+	{
+		std::lock_guard<std::mutex> lock(registryMutex());
+		auto it = registry().find(world);
+		if (it != registry().end()) self = it->second;
+	}
 	if (self == nullptr)
-		throw SimulationError("AeroPlugin pre-tick: the world user-info pointer was reset (a post-tick callback "
-		                      "registered with user info 0 wipes it, bullet-notes 1.3); re-install the plugin");
+		throw SimulationError("AeroPlugin pre-tick: no plugin is installed for this world (uninstalled while the "
+		                      "callback was still set?)");
 	self->applyAerodynamics(dt);
 }
 

@@ -471,5 +471,29 @@ TEST(AeroPlugin, NoneModelIsBallistic)
 	EXPECT_EQ(ctx.plugin().lastLoad(0).F_W, btVector3(0, 0, 0));
 }
 
+
+// The shared user-info pointer (bullet-notes 1.3): a post-tick callback registered later with
+// user info 0 wipes it, and the plugin must keep working; a second plugin in the same world is refused.
+void noopPostTick(btDynamicsWorld*, btScalar) {}
+
+TEST(AeroPlugin, SurvivesUserInfoWipeAndRefusesSecondPlugin)
+{
+	ConstantLoadModel model(btVector3(6, 0, 0));
+	WorldTestContext ctx(&model, nullptr, noGround());
+	Plate& p = ctx.addPlate(plateAt(btVector3(0, 10, 0)));
+	ctx.world().setInternalTickCallback(&noopPostTick, nullptr, false);  // wipes the user info
+	EXPECT_EQ(ctx.world().getWorldUserInfo(), nullptr);
+	ctx.run(1.0 / 240, 240);
+	EXPECT_EQ(model.calls, 240);
+	EXPECT_NEAR(p.body()->getLinearVelocity().x(), 6.0 / 3.0 * 1.0, 1e-12);
+	test::ConstantWind wind;
+	AeroPluginDef def;
+	def.wind = &wind;
+	def.model = &model;
+	AeroPlugin second(def);
+	EXPECT_THROW(second.install(&ctx.world()), InputError);
+	ctx.world().setInternalTickCallback(nullptr, nullptr, false);
+}
+
 }  // namespace
 }  // namespace wb

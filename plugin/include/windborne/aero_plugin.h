@@ -87,6 +87,10 @@ public:
 	int bodyCount() const;
 
 	// Takes the world's pre-tick slot and user-info pointer, and adds the action. One plugin per world.
+	// The callback finds the plugin from the world pointer, so a user-info pointer replaced later
+	// (a post-tick callback registered with its own user info) does not break it. Uninstall (or
+	// destroy the plugin) before destroying the world; the destructor uninstalls. uninstall() clears
+	// the pre-tick slot (Bullet offers no way to see whether someone replaced the callback since).
 	void install(btDiscreteDynamicsWorld* world);
 	void uninstall();
 
