@@ -99,7 +99,11 @@ TEST(Determinism, FixedSceneHash)
 	EXPECT_GE(a.impacts, 1);
 	EXPECT_LT(a.xMin, 13.0);  // at least one plate is held up by the box (x in [11, 13] m)
 	// recorded with this build (Debian 12 GCC 12, Bullet 3.24 float64, Release)
-	EXPECT_EQ(a.hash, 0xc7d0bf4368836369ull) << "re-record deliberately if Bullet, flags, plugin or QS3D changed";
+	const std::uint64_t recorded = 0xc7d0bf4368836369ull;
+	char got[32];
+	std::snprintf(got, sizeof got, "0x%016" PRIx64, a.hash);
+	EXPECT_EQ(a.hash, recorded) << "the scene hash is now " << got
+	                            << ": if Bullet, the flags, the plugin or QS3D changed on purpose, re-record it here";
 }
 
 }  // namespace
