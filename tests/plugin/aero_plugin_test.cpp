@@ -495,5 +495,64 @@ TEST(AeroPlugin, SurvivesUserInfoWipeAndRefusesSecondPlugin)
 	ctx.world().setInternalTickCallback(nullptr, nullptr, false);
 }
 
+
+// A model whose force switches on at t_on: (0, 2 m g, 0) N, lifting the plate off the ground.
+class LateLiftModel : public ForceModel {
+public:
+	LateLiftModel(double F_y, double t_on) : m_F(F_y), m_tOn(t_on) {}
+	std::string name() const override { return "test-late-lift"; }
+	void computeLoads(const AeroContext& ctx, const AeroBody*, AeroLoad* loads, std::size_t n) override
+	{
+		for (std::size_t i = 0; i < n; ++i) loads[i].F_W = btVector3(0, ctx.t >= m_tOn ? m_F : 0.0, 0);
+	}
+	double m_F, m_tOn;
+};
+
+// Sleeping (bullet-notes 2.6, probe t5): a plate resting on the ground for 3 s would fall asleep
+// after 2 s and then ignore impulses. Registered bodies have deactivation disabled, so a gust at
+// t = 3 s lifts the plate with a = F/m - g = g. With the activation state forced back to
+// Bullet's default the same plate sleeps and stays on the ground (the guard matters).
+TEST(AeroPlugin, RestingPlateDoesNotSleepThroughAGust)
+{
+	for (bool defaultActivation : {false, true})
+	{
+		LateLiftModel model(2 * 3.0 * 9.81, 3.0);
+		WorldTestContext ctx(&model);
+		PlateDef def = plateAt(btVector3(0, 0.0127, 0));  // resting on the ground
+		Plate& p = ctx.addPlate(def);
+		if (defaultActivation) p.body()->forceActivationState(ACTIVE_TAG);
+		const double dt = 1.0 / 240;
+		ctx.run(dt, 240 * 3 + 120);  // 3.5 s
+		const double vy = p.body()->getLinearVelocity().y();
+		if (defaultActivation)
+		{
+			EXPECT_EQ(p.body()->getActivationState(), ISLAND_SLEEPING);
+			EXPECT_EQ(vy, 0.0);
+		}
+		else
+		{
+			EXPECT_EQ(p.body()->getActivationState(), DISABLE_DEACTIVATION);
+			EXPECT_NEAR(vy, 9.81 * 0.5, 2 * 9.81 * dt);  // lifted for 0.5 s at a = g
+		}
+	}
+}
+
+// A removed body gets no more aerodynamic load.
+TEST(AeroPlugin, RemovedBodyGetsNoLoad)
+{
+	ConstantLoadModel model(btVector3(30, 0, 0));
+	WorldTestContext ctx(&model, nullptr, noGround());
+	Plate& a = ctx.addPlate(plateAt(btVector3(0, 10, 0)));
+	Plate& b = ctx.addPlate(plateAt(btVector3(5, 10, 0)));
+	ctx.run(1.0 / 240, 24);
+	ctx.plugin().removeBody(a.body());
+	EXPECT_EQ(ctx.plugin().bodyCount(), 1);
+	EXPECT_EQ(ctx.plugin().body(0), b.body());  // indices shift down
+	const double vx = a.body()->getLinearVelocity().x();
+	ctx.run(1.0 / 240, 24);
+	EXPECT_EQ(a.body()->getLinearVelocity().x(), vx);
+	EXPECT_NEAR(b.body()->getLinearVelocity().x(), 30.0 / 3.0 * 0.2, 1e-12);
+}
+
 }  // namespace
 }  // namespace wb
