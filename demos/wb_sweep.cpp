@@ -127,7 +127,7 @@ Canvas fig5(const std::vector<FlightConfig>& cs, const std::vector<FlightResult>
 	b.title = "(b) u/U against Kx*";
 	b.xLabel = "Kx* = K g x / U^2";
 	b.yLabel = "u / U";
-	double ktMax = 0, kxMax = 0;
+	double ktMax = 0, kxMax = 0, uMax = 1.1;
 	for (std::size_t i = 0; i < rs.size(); ++i) {
 		PlotSeries sa, sb;
 		for (const FlightRow* row : flightRows(rs[i])) {
@@ -138,6 +138,7 @@ Canvas fig5(const std::vector<FlightConfig>& cs, const std::vector<FlightResult>
 		}
 		if (!sa.x.empty()) ktMax = std::max(ktMax, sa.x.back());
 		for (double v : sa.y) kxMax = std::max(kxMax, v);
+		for (double v : sb.y) uMax = std::max(uMax, v + 0.05);
 		sa.color = sb.color = pal[i];
 		if (i == 0 || i + 1 == rs.size())
 			sa.label = sb.label = "flight, alpha0 = " + formatNumber(cs[i].alpha0_deg) + " deg";
@@ -190,7 +191,7 @@ Canvas fig5(const std::vector<FlightConfig>& cs, const std::vector<FlightResult>
 	b.xMin = 0;
 	b.xMax = kxMax;
 	b.yMin = 0;
-	b.yMax = 1.2;
+	b.yMax = uMax;
 	a.legend = LegendCorner::TopLeft;
 	b.legend = LegendCorner::BottomRight;
 	drawPlot(cv, 0, top, W / 2, H - top, a);
