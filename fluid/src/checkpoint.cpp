@@ -228,7 +228,8 @@ void Solver::loadCheckpoint(const std::string& path)
 		Poisson::importWisdom(wisdom);
 		const int n[3] = {g.nx, g.ny, g.nz};
 		const double h[3] = {g.dx, g.dy, g.dz};
-		m_impl->poisson = std::make_unique<Poisson>(g.dim, n, h, m_impl->periodic, m_threads, m_def.fft_measure);
+		m_impl->poisson = std::make_unique<Poisson>(g.dim, n, h, m_impl->periodic, m_impl->parallel ? m_threads : 1,
+			m_def.fft_measure, m_impl->parallel);
 	}
 	m_impl->lastCheckpoint = path + " (loaded at step " + std::to_string(m_step) + ")";
 }

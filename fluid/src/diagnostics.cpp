@@ -17,11 +17,11 @@ namespace {
 
 // sums one value per (j, k) row in a fixed order (results do not depend on the thread count)
 template <class RowFn>
-double orderedSum(const Grid& g, RowFn rowFn)
+double orderedSum(const Grid& g, bool par, RowFn rowFn)
 {
 	const int ny = g.ny, nz = g.nz;
 	std::vector<double> rows(std::size_t(ny) * nz, 0.0);
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (par)
 	for (int k = 0; k < nz; ++k)
 		for (int j = 0; j < ny; ++j)
 			rows[std::size_t(k) * ny + j] = rowFn(j, k);
@@ -40,7 +40,7 @@ double Solver::maxDivergence() const
 	const double idx = 1.0 / g.dx, idy = 1.0 / g.dy, idz = 1.0 / g.dz;
 	const bool threeD = g.dim == 3;
 	double m = 0.0;
-#pragma omp parallel for collapse(2) schedule(static) reduction(max : m)
+#pragma omp parallel for collapse(2) schedule(static) reduction(max : m) if (m_impl->parallel)
 	for (int k = 0; k < g.nz; ++k)
 		for (int j = 0; j < g.ny; ++j)
 			for (int i = 0; i < g.nx; ++i)
@@ -65,7 +65,7 @@ double Solver::kineticEnergy() const
 	const double* U = m_u.data();
 	const double* V = m_v.data();
 	const double* W = m_w.data();
-	const double s = orderedSum(g, [&](int j, int k) {
+	const double s = orderedSum(g, m_impl->parallel, [&](int j, int k) {
 		double r = 0.0;
 		for (int i = 0; i < g.nx; ++i)
 		{
@@ -87,7 +87,7 @@ double Solver::dissipation() const
 	const bool threeD = g.dim == 3;
 	const double idx = 1.0 / g.dx, idy = 1.0 / g.dy, idz = 1.0 / g.dz;
 	const double* F[3] = {m_u.data(), m_v.data(), m_w.data()};
-	const double s = orderedSum(g, [&](int j, int k) {
+	const double s = orderedSum(g, m_impl->parallel, [&](int j, int k) {
 		double r = 0.0;
 		for (int i = 0; i < g.nx; ++i)
 		{
@@ -119,7 +119,7 @@ double Solver::maxSpeed() const
 	for (int a = 0; a < g.dim; ++a)
 	{
 		const double* q = F[a]->data();
-#pragma omp parallel for collapse(2) schedule(static) reduction(max : m)
+#pragma omp parallel for collapse(2) schedule(static) reduction(max : m) if (m_impl->parallel)
 		for (int k = 0; k < g.nz; ++k)
 			for (int j = 0; j < g.ny; ++j)
 				for (int i = 0; i < g.nx; ++i)
@@ -135,7 +135,7 @@ void Solver::cellVelocity(std::vector<double>& uc, std::vector<double>& vc, std:
 	uc.assign(n, 0.0);
 	vc.assign(n, 0.0);
 	wc.assign(n, 0.0);
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (m_impl->parallel)
 	for (int k = 0; k < g.nz; ++k)
 		for (int j = 0; j < g.ny; ++j)
 			for (int i = 0; i < g.nx; ++i)
@@ -162,7 +162,7 @@ void Solver::cellVorticity(std::vector<double>& ox, std::vector<double>& oy, std
 	auto wz = [&](int i, int j, int k) { return (V(i, j, k) - V(i - 1, j, k)) * idx - (U(i, j, k) - U(i, j - 1, k)) * idy; };
 	auto wx = [&](int i, int j, int k) { return (W(i, j, k) - W(i, j - 1, k)) * idy - (V(i, j, k) - V(i, j, k - 1)) * idz; };
 	auto wy = [&](int i, int j, int k) { return (U(i, j, k) - U(i, j, k - 1)) * idz - (W(i, j, k) - W(i - 1, j, k)) * idx; };
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (m_impl->parallel)
 	for (int k = 0; k < g.nz; ++k)
 		for (int j = 0; j < g.ny; ++j)
 			for (int i = 0; i < g.nx; ++i)

@@ -34,8 +34,9 @@ void initThreads()
 
 }  // namespace
 
-Poisson::Poisson(int dim, const int n[3], const double h[3], const bool periodic[3], int threads, bool measure)
-	: m_dim(dim)
+Poisson::Poisson(int dim, const int n[3], const double h[3], const bool periodic[3], int threads, bool measure,
+	bool parallel)
+	: m_dim(dim), m_parallel(parallel)
 {
 	for (int a = 0; a < 3; ++a)
 		m_n[a] = n[a];
@@ -108,7 +109,7 @@ void Poisson::solve()
 	const double inv = 1.0 / m_norm;
 	double* b = m_buf;
 	// divide by the eigenvalue; the zero mode (constant) is set to 0
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (m_parallel)
 	for (int k = 0; k < nz; ++k)
 		for (int j = 0; j < ny; ++j)
 		{

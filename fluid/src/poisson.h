@@ -12,7 +12,8 @@ class Poisson
 {
 public:
 	// n[3] cells (n[2] = 1 in 2D), h[3] spacing (m), periodic[3]; threads for FFTW
-	Poisson(int dim, const int n[3], const double h[3], const bool periodic[3], int threads, bool measure);
+	Poisson(int dim, const int n[3], const double h[3], const bool periodic[3], int threads, bool measure,
+		bool parallel = true);
 	~Poisson();
 	Poisson(const Poisson&) = delete;
 	Poisson& operator=(const Poisson&) = delete;
@@ -36,6 +37,7 @@ private:
 	void* m_bwd = nullptr;
 	std::vector<double> m_lam[3];  // eigenvalues per axis (1/m^2)
 	double m_norm = 1.0;
+	bool m_parallel = true;
 };
 
 }  // namespace wb::fluid

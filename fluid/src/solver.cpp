@@ -143,7 +143,10 @@ Solver::Solver(const SolverDef& def) : m_def(def), m_grid(def.grid), m_impl(std:
 	}
 
 	const double h[3] = {g.dx, g.dy, g.dz};
-	I.poisson = std::make_unique<Poisson>(g.dim, n, h, I.periodic, m_threads, def.fft_measure);
+	// small grids run serially: on a shared 2-core machine the barrier waits of many small
+	// parallel loops cost more than they save
+	I.parallel = m_threads > 1 && g.cells() >= 32768;
+	I.poisson = std::make_unique<Poisson>(g.dim, n, h, I.periodic, I.parallel ? m_threads : 1, def.fft_measure, I.parallel);
 	applyBoundaryConditions(0.0);
 }
 

@@ -26,6 +26,7 @@ struct Solver::Impl
 	std::vector<double> wun[6], wut1[6], wut2[6];  // world values from the inflow callback
 	int n1[6] = {0}, n2[6] = {0};
 	bool hasOutflow = false;
+	bool parallel = false;    // cell loops in parallel (threads > 1 and at least kParallelCells cells)
 	double sigmaConv = 0.0;   // max(|u|/dx + |v|/dy + |w|/dz) of the current state (1/s)
 	double maxNuT = 0.0;      // max nu_t of the last stage (m^2/s)
 	std::string lastCheckpoint;

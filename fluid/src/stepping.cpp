@@ -31,6 +31,7 @@ struct KernelArgs
 	double dt, gamma, rho, adt;
 	double dVx, dVy, dVz;
 	std::ptrdiff_t origin;  // flat index of (0, 0, 0)
+	bool par;               // run the cell loops in parallel
 };
 
 // R = -div(u u) + viscous; S = u + dt (gamma R + rho Q) + adt (-grad p + f) - dV
@@ -42,7 +43,7 @@ void predictor(const KernelArgs& A)
 	const double idx2 = idx * idx, idy2 = idy * idy, idz2 = idz * idz;
 	const double dt = A.dt, gm = A.gamma, rh = A.rho, adt = A.adt;
 	const int nx = A.nx, ny = A.ny, nz = A.nz;
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (A.par)
 	for (int k = 0; k < nz; ++k)
 		for (int j = 0; j < ny; ++j)
 		{
@@ -251,7 +252,8 @@ void Solver::project(double alphaDt, bool updatePressure)
 	const double* V = m_v.data() + o;
 	const double* W = m_w.data() + o;
 	const double ia = 1.0 / alphaDt;
-#pragma omp parallel for collapse(2) schedule(static)
+	const bool par = I.parallel;
+#pragma omp parallel for collapse(2) schedule(static) if (par)
 	for (int k = 0; k < nz; ++k)
 		for (int j = 0; j < ny; ++j)
 		{
@@ -272,7 +274,7 @@ void Solver::project(double alphaDt, bool updatePressure)
 	double* Ww = m_w.data() + o;
 	double* Pw = m_p.data() + o;
 	const int iu0 = I.periodic[0] ? 0 : 1, jv0 = I.periodic[1] ? 0 : 1, kw0 = I.periodic[2] ? 0 : 1;
-#pragma omp parallel for collapse(2) schedule(static)
+#pragma omp parallel for collapse(2) schedule(static) if (par)
 	for (int k = 0; k < nz; ++k)
 		for (int j = 0; j < ny; ++j)
 		{
@@ -351,6 +353,7 @@ void Solver::runStage(int k, double t0, double dt)
 	A.iu0 = I.periodic[0] ? 0 : 1; A.jv0 = I.periodic[1] ? 0 : 1; A.kw0 = I.periodic[2] ? 0 : 1;
 	A.idx = 1.0 / g.dx; A.idy = 1.0 / g.dy; A.idz = 1.0 / g.dz; A.nu = m_def.nu;
 	A.dt = dt; A.gamma = kGamma[k]; A.rho = kRho[k]; A.adt = si.alpha_dt;
+	A.par = I.parallel;
 	A.dVx = dV.x; A.dVy = dV.y; A.dVz = g.dim == 3 ? dV.z : 0.0;
 	runPredictor(A, k == 0, varNu, force);
 	// u* becomes the velocity; this stage's R becomes the previous R of the next stage
@@ -393,27 +396,39 @@ double viscousSum(const Grid& g)
 
 }  // namespace
 
-double Solver::courant(double dt) const { return dt * m_impl->sigmaConv; }
+double Solver::courant(double dt) const
+{
+	double sigma, nut;
+	bool bad;
+	measureState(sigma, nut, bad);
+	return dt * sigma;
+}
 
 double Solver::stableDt() const
 {
-	const double sv = (m_def.nu + m_impl->maxNuT) * viscousSum(m_grid);
-	const double dc = m_impl->sigmaConv > 0.0 ? m_def.cfl_max / m_impl->sigmaConv : 1e300;
+	double sigma, nut;
+	bool bad;
+	measureState(sigma, nut, bad);
+	const double sv = (m_def.nu + nut) * viscousSum(m_grid);
+	const double dc = sigma > 0.0 ? m_def.cfl_max / sigma : 1e300;
 	const double dv = sv > 0.0 ? kViscousLimit / sv : 1e300;
 	return std::min(dc, dv);
 }
 
 double Solver::adaptiveDt() const
 {
-	const double sv = (m_def.nu + m_impl->maxNuT) * viscousSum(m_grid);
-	const double dc = m_impl->sigmaConv > 0.0 ? m_def.cfl / m_impl->sigmaConv : 1e300;
+	double sigma, nut;
+	bool bad;
+	measureState(sigma, nut, bad);
+	const double sv = (m_def.nu + nut) * viscousSum(m_grid);
+	const double dc = sigma > 0.0 ? m_def.cfl / sigma : 1e300;
 	const double dv = sv > 0.0 ? m_def.viscous_number / sv : 1e300;
 	return std::min({dc, dv, m_def.dt_max});
 }
 
 // Computes the Courant sum and max nu_t of the current state; throws SolverError on NaN/inf or a
 // speed above the blow-up limit, naming the component, cell, position, step and time.
-void Solver::scanState(const char* when)
+void Solver::measureState(double& sigmaOut, double& nutOut, bool& badOut) const
 {
 	const Grid& g = m_grid;
 	const int nx = g.nx, ny = g.ny, nz = g.nz;
@@ -427,7 +442,7 @@ void Solver::scanState(const char* when)
 	const double lim = m_blowup;
 	double sigma = 0.0, nut = 0.0;
 	int bad = 0;
-#pragma omp parallel for collapse(2) schedule(static) reduction(max : sigma, nut) reduction(| : bad)
+#pragma omp parallel for collapse(2) schedule(static) reduction(max : sigma, nut) reduction(| : bad) if (m_impl->parallel)
 	for (int k = 0; k < nz; ++k)
 		for (int j = 0; j < ny; ++j)
 		{
@@ -445,6 +460,20 @@ void Solver::scanState(const char* when)
 				nut = std::max(nut, N[c]);
 			}
 		}
+	sigmaOut = sigma;
+	nutOut = nut;
+	badOut = bad != 0;
+}
+
+void Solver::scanState(const char* when)
+{
+	const Grid& g = m_grid;
+	const int nx = g.nx, ny = g.ny, nz = g.nz;
+	const bool threeD = g.dim == 3;
+	const double lim = m_blowup;
+	double sigma, nut;
+	bool bad;
+	measureState(sigma, nut, bad);
 	if (bad)
 	{
 		// find the first offending face (serial, rare path)
@@ -493,8 +522,11 @@ double Solver::step(double dtIn)
 		const double vn = dtIn * (m_def.nu + m_impl->maxNuT) * viscousSum(m_grid);
 		if (co > m_def.cfl_max || vn > kViscousLimit)
 		{
+			const double sv = (m_def.nu + m_impl->maxNuT) * viscousSum(m_grid);
+			const double lim = std::min(m_impl->sigmaConv > 0.0 ? m_def.cfl_max / m_impl->sigmaConv : 1e300,
+				sv > 0.0 ? kViscousLimit / sv : 1e300);
 			std::ostringstream os;
-			os << "dt = " << fmt(dtIn) << " s is above the stability limit " << fmt(stableDt())
+			os << "dt = " << fmt(dtIn) << " s is above the stability limit " << fmt(lim)
 			   << " s at step " << m_step << " (t = " << fmt(m_time) << " s): Courant number = " << fmt(co)
 			   << " (limit cfl_max = " << fmt(m_def.cfl_max) << "), viscous number = " << fmt(vn)
 			   << " (limit 0.4125)";
@@ -503,7 +535,9 @@ double Solver::step(double dtIn)
 	}
 	else
 	{
-		dt = adaptiveDt();
+		const double sv = (m_def.nu + m_impl->maxNuT) * viscousSum(m_grid);
+		dt = std::min({m_impl->sigmaConv > 0.0 ? m_def.cfl / m_impl->sigmaConv : 1e300,
+			sv > 0.0 ? m_def.viscous_number / sv : 1e300, m_def.dt_max});
 		if (!(dt < 1e29))
 			throw InputError("adaptive dt is undefined: the flow is at rest and nu = 0; pass dt > 0 or set dt_max");
 	}

@@ -164,7 +164,8 @@ public:
 	// the limit and the Courant number); dt == 0: adaptive from cfl and viscous_number. Returns
 	// the dt taken. Throws SolverError on NaN/inf or blow-up (state left at the failed step).
 	double step(double dt = 0.0);
-	// Largest stable dt (s) for the current state and the Courant number at a given dt.
+	// For the current state: the largest stable dt (s), the dt step(0) would take (s), and the
+	// Courant number max(|u|/dx + |v|/dy + |w|/dz) * dt of a given dt.
 	double stableDt() const;
 	double adaptiveDt() const;
 	double courant(double dt) const;
@@ -231,7 +232,9 @@ public:
 	// --- diagnostics --------------------------------------------------------------------------
 	double maxDivergence() const;   // max over cells of |div u| (1/s)
 	double kineticEnergy() const;   // (1/V) integral of |u|^2 / 2 over the box (m^2/s^2), relative
-	double dissipation() const;     // (1/V) integral of 2 nu S:S (m^2/s^3), the resolved dissipation
+	// nu <du_i/dx_j du_i/dx_j> (m^2/s^3): the viscous dissipation of the discrete kinetic energy
+	// (exact for periodic axes, where it equals 2 nu <S:S>); nu only (not nu_t)
+	double dissipation() const;
 	double maxSpeed() const;        // max |u|, |v|, |w| over faces (m/s)
 	// cell-centred velocity (averaged faces), relative to the frame, and vorticity (1/s)
 	void cellVelocity(std::vector<double>& uc, std::vector<double>& vc, std::vector<double>& wc) const;
@@ -253,6 +256,7 @@ public:
 
 private:
 	void scanState(const char* when);          // sigma, max nu_t, NaN / blow-up guard
+	void measureState(double& sigma, double& maxNuT, bool& bad) const;
 	void writeAutoCheckpoint();
 	void runStage(int k, double t0, double dt);
 	void evaluateInflow(double t);
