@@ -1,0 +1,252 @@
+// The subgrid models and the synthetic inflow inside the solver (fluid/src/les.cpp,
+// fluid/src/inflow_turbulence.cpp through the hooks of fluid/include/windborne/fluid/solver.h).
+#include "windborne/fluid/inflow_turbulence.h"
+#include "windborne/fluid/les.h"
+#include "windborne/fluid/solver.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+using namespace wb::fluid;
+
+namespace {
+
+// plane Couette flow: periodic in x and z, walls at y = 0 (at rest) and y = H (moving at U)
+SolverDef couetteDef()
+{
+	SolverDef d;
+	d.grid.dim = 3;
+	d.grid.nx = 8;
+	d.grid.ny = 12;
+	d.grid.nz = 6;
+	d.grid.lx = 1.0;
+	d.grid.ly = 0.6;
+	d.grid.lz = 0.5;
+	d.bc[int(Face::XMin)].type = d.bc[int(Face::XMax)].type = BcType::Periodic;
+	d.bc[int(Face::ZMin)].type = d.bc[int(Face::ZMax)].type = BcType::Periodic;
+	d.bc[int(Face::YMin)].type = d.bc[int(Face::YMax)].type = BcType::Wall;
+	d.bc[int(Face::YMax)].wall_velocity_W = {2.0, 0.0, 0.0};
+	d.nu = 1e-3;
+	d.threads = 1;
+	d.fft_measure = false;
+	return d;
+}
+
+SolverDef tgvDef(int n)
+{
+	SolverDef d;
+	d.grid.dim = 3;
+	d.grid.nx = d.grid.ny = d.grid.nz = n;
+	d.grid.lx = d.grid.ly = d.grid.lz = 2.0 * M_PI;
+	for (auto& bc : d.bc)
+		bc.type = BcType::Periodic;
+	d.nu = 1.0 / 1600.0;
+	d.threads = 1;
+	d.fft_measure = false;
+	return d;
+}
+
+void setTgv(Solver& s)
+{
+	const Grid& g = s.grid();
+	for (int k = 0; k < g.nz; ++k)
+		for (int j = 0; j < g.ny; ++j)
+			for (int i = 0; i < g.nx; ++i)
+			{
+				s.u()(i, j, k) = std::sin(g.xf(i)) * std::cos(g.yc(j)) * std::cos(g.zc(k));
+				s.v()(i, j, k) = -std::cos(g.xc(i)) * std::sin(g.yf(j)) * std::cos(g.zc(k));
+				s.w()(i, j, k) = 0.0;
+			}
+	s.applyBoundaryConditions(0.0);
+}
+
+}  // namespace
+
+// Couette flow is pure shear: both models give nu_t = 0 at every cell, including the cells next to
+// the walls (whose ghosts continue the linear profile), and the exact linear profile stays the
+// steady solution with LES on.
+TEST(LesInSolver, CouetteFlowHasZeroEddyViscosity)
+{
+	for (SgsModel model : {SgsModel::Vreman, SgsModel::Wale})
+	{
+		Solver s(couetteDef());
+		const Grid& g = s.grid();
+		for (int k = 0; k < g.nz; ++k)
+			for (int j = 0; j < g.ny; ++j)
+				for (int i = 0; i < g.nx; ++i)
+					s.u()(i, j, k) = 2.0 * g.yc(j) / g.ly;
+		s.applyBoundaryConditions(0.0);
+		LesDef les;
+		les.model = model;
+		int calls = 0;
+		const EddyViscosityFn hook = makeEddyViscosityHook(les);
+		s.setEddyViscosity([&](const Solver& solver, const StageInfo& st, Field& nut)
+		{
+			++calls;
+			hook(solver, st, nut);
+		});
+		for (int m = 0; m < 5; ++m)
+			s.step(0.01);
+		EXPECT_EQ(calls, 15) << "one call per RK3 stage";
+		double maxNut = 0.0, maxErr = 0.0;
+		for (int k = 0; k < g.nz; ++k)
+			for (int j = 0; j < g.ny; ++j)
+				for (int i = 0; i < g.nx; ++i)
+				{
+					maxNut = std::max(maxNut, s.nuT()(i, j, k));
+					maxErr = std::max(maxErr, std::fabs(s.u()(i, j, k) - 2.0 * g.yc(j) / g.ly));
+				}
+		EXPECT_EQ(maxNut, 0.0) << sgsModelName(model);
+		EXPECT_LT(maxErr, 1e-12) << sgsModelName(model);
+	}
+}
+
+// In the 3D Taylor-Green vortex (rotational, rank-3 gradients) the models are active: nu_t > 0
+// somewhere, >= 0 everywhere, below the bound c Delta^2 |g| of the models, and the kinetic energy
+// decays faster than without a model.
+TEST(LesInSolver, TaylorGreenEddyViscosityPositiveAndDissipative)
+{
+	const int n = 16;
+	Solver dns(tgvDef(n));
+	setTgv(dns);
+	const double e0 = dns.kineticEnergy();
+	for (int m = 0; m < 4; ++m)
+		dns.step(0.05);
+	const double eDns = dns.kineticEnergy();
+	for (SgsModel model : {SgsModel::Vreman, SgsModel::Wale})
+	{
+		Solver s(tgvDef(n));
+		setTgv(s);
+		LesDef les;
+		les.model = model;
+		attachLes(s, les);
+		for (int m = 0; m < 4; ++m)
+			s.step(0.05);
+		const Grid& g = s.grid();
+		double maxNut = 0.0, minNut = 1.0;
+		for (int k = 0; k < n; ++k)
+			for (int j = 0; j < n; ++j)
+				for (int i = 0; i < n; ++i)
+				{
+					maxNut = std::max(maxNut, s.nuT()(i, j, k));
+					minNut = std::min(minNut, s.nuT()(i, j, k));
+				}
+		// |grad u| <= sqrt(6) for the TGV amplitudes here (|g_ij| <= 1, 6 non-zero entries);
+		// Vreman: nu_t <= c sqrt(B / aa) <= c Delta^2 |g| / sqrt(3); WALE: <= Cw^2 Delta^2 |g| (loose)
+		const double bound = (model == SgsModel::Vreman ? 0.07 : 0.325 * 0.325) * g.dx * g.dx * std::sqrt(6.0);
+		EXPECT_GE(minNut, 0.0) << sgsModelName(model);
+		EXPECT_GT(maxNut, 1e-4 * bound) << sgsModelName(model);
+		EXPECT_LT(maxNut, bound) << sgsModelName(model);
+		EXPECT_LT(s.kineticEnergy(), eDns) << sgsModelName(model);
+		EXPECT_LT(eDns, e0);
+	}
+}
+
+namespace {
+
+SolverDef inflowDef(std::shared_ptr<const InflowTurbulence> gen)
+{
+	SolverDef d;
+	d.grid.dim = 3;
+	d.grid.nx = 16;
+	d.grid.ny = 8;
+	d.grid.nz = 8;
+	d.grid.lx = 2.0;
+	d.grid.ly = d.grid.lz = 1.0;
+	d.grid.origin_F = {-0.5, 0.0, 0.0};
+	d.bc[int(Face::YMin)].type = d.bc[int(Face::YMax)].type = BcType::Periodic;
+	d.bc[int(Face::ZMin)].type = d.bc[int(Face::ZMax)].type = BcType::Periodic;
+	d.bc[int(Face::XMin)].type = BcType::Inflow;
+	d.bc[int(Face::XMax)].type = BcType::Outflow;
+	d.bc[int(Face::XMin)].inflow_plane = InflowTurbulence::planeFunction(gen, d.grid.origin_F.x);
+	d.nu = 1e-3;
+	d.threads = 1;
+	d.fft_measure = false;
+	return d;
+}
+
+InflowTurbulenceDef turbDef()
+{
+	InflowTurbulenceDef td;
+	td.mean_velocity_W = {5.0, 0.0, 0.0};
+	td.intensity = 0.1;
+	td.length_scale = 0.3;
+	td.min_wavelength = 4.0 * 0.125;
+	td.base_modes = 16;
+	return td;
+}
+
+void startUniform(Solver& s, double U)
+{
+	const Grid& g = s.grid();
+	for (int k = 0; k < g.nz; ++k)
+		for (int j = 0; j < g.ny; ++j)
+			for (int i = 0; i <= g.nx; ++i)
+				s.u()(i, j, k) = U;
+	s.applyBoundaryConditions(0.0);
+}
+
+}  // namespace
+
+// Synthetic turbulence through the inflow-plane callback: the inlet face velocities equal the
+// generator's U + u'_x at the face points at the end of the step, and the projected field stays
+// divergence-free.
+TEST(InflowTurbulenceInSolver, InletFaceCarriesGeneratedSignal)
+{
+	auto gen = std::make_shared<const InflowTurbulence>(turbDef());
+	Solver s(inflowDef(gen));
+	const Grid& g = s.grid();
+	startUniform(s, 5.0);
+	for (int m = 0; m < 3; ++m)
+		s.step(0.01);
+	double maxErr = 0.0, maxFluct = 0.0;
+	for (int k = 0; k < g.nz; ++k)
+		for (int j = 0; j < g.ny; ++j)
+		{
+			const Vec3 ref = gen->velocity({g.xf(0), g.yc(j), g.zc(k)}, s.time());
+			maxErr = std::max(maxErr, std::fabs(s.u()(0, j, k) - ref.x));
+			maxFluct = std::max(maxFluct, std::fabs(ref.x - 5.0));
+		}
+	EXPECT_GT(maxFluct, 0.05);   // the signal is there (I U = 0.5 m/s)
+	EXPECT_LT(maxErr, 1e-12);
+	EXPECT_LT(s.maxDivergence() * g.dx, 1e-12);
+}
+
+// Checkpoint and restart with the generator registered: the restarted run matches the
+// uninterrupted one bit for bit; a restart with another seed is refused.
+TEST(InflowTurbulenceInSolver, RestartBitForBit)
+{
+	auto gen = std::make_shared<const InflowTurbulence>(turbDef());
+	const std::string path = ::testing::TempDir() + "/f3_inflow_restart.ckpt";
+	Solver a(inflowDef(gen));
+	a.addCheckpointHook(gen->checkpointHook());
+	startUniform(a, 5.0);
+	for (int m = 0; m < 2; ++m)
+		a.step(0.01);
+	a.saveCheckpoint(path);
+	for (int m = 0; m < 2; ++m)
+		a.step(0.01);
+
+	auto gen2 = std::make_shared<const InflowTurbulence>(turbDef());
+	Solver b(inflowDef(gen2));
+	b.addCheckpointHook(gen2->checkpointHook());
+	b.loadCheckpoint(path);
+	for (int m = 0; m < 2; ++m)
+		b.step(0.01);
+	EXPECT_EQ(a.time(), b.time());
+	EXPECT_EQ(a.u().raw(), b.u().raw());
+	EXPECT_EQ(a.v().raw(), b.v().raw());
+	EXPECT_EQ(a.w().raw(), b.w().raw());
+
+	InflowTurbulenceDef other = turbDef();
+	other.seed = 99;
+	auto gen3 = std::make_shared<const InflowTurbulence>(other);
+	Solver c(inflowDef(gen3));
+	c.addCheckpointHook(gen3->checkpointHook());
+	EXPECT_THROW(c.loadCheckpoint(path), InputError);
+	std::remove(path.c_str());
+}
