@@ -10,15 +10,19 @@
 // - What it reads. Each registered body's centre-of-mass transform, linear and angular velocity
 //   at t(n), the start of the substep (never the interpolated motion states), plus the wind at
 //   the centroids at t(n). Time t is accumulated by the plugin from the substep lengths it sees.
+// - Batching. Bodies are grouped by force model; each model gets one computeLoads() call per
+//   substep with all its bodies (registration order), all computed from the t(n) states.
 // - How loads reach Bullet. The load is applied as impulses F dt and M dt
 //   (applyCentralImpulse, applyTorqueImpulse): they never accumulate across substeps, never
 //   remove gravity or user forces, and are exact for any number of substeps per stepSimulation.
 // - Rotation. Bullet's gyroscopic flags are cleared on registered bodies (flags = 0 gives no
 //   Dzhanibekov effect; the default implicit term loses half the rotational energy in 30 s at
 //   60 Hz). The plugin instead advances the torque-free Euler equations I dw/dt = -w x I w in the
-//   body frame with one RK4 step per substep, before the impulses (Gyroscopic::TorqueFreeRk4).
+//   body frame with one RK4 step per substep (Gyroscopic::TorqueFreeRk4). Order in a substep:
+//   loads from the t(n) state, then the RK4 update of w, then the impulses.
 // - Guards. Bullet's orientation update distorts rotations once |omega| dt > pi/4; the plugin
-//   throws wb::SimulationError when a body reaches that, and when any state or load is not
+//   throws wb::SimulationError when |omega| dt >= pi/4 (at the start of the substep and after its
+//   impulses), and when any state or load is not
 //   finite, naming the body, the time and the value. Keep |omega| dt well below pi/4.
 // - Sleeping. Registered bodies get DISABLE_DEACTIVATION (a sleeping body ignores impulses).
 // - 2D models. Bodies of a planar() model are constrained to the XY plane (linear factor
@@ -40,7 +44,7 @@ namespace wb {
 
 enum class Gyroscopic {
 	TorqueFreeRk4,   // default: plugin-side RK4 body-frame update, energy and |L| conserved
-	BulletImplicit,  // leave Bullet's BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY (dissipative)
+	BulletImplicit,  // Bullet's default BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY, set on add (dissipative)
 };
 
 // First contact of a registered body with anything (ground, building, another plate): the first
