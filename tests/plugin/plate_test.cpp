@@ -179,5 +179,34 @@ TEST(Plate, ValidationNamesFieldValueAndRange)
 	EXPECT_THROW(Plate{d}, InputError);
 }
 
+
+// CCD (bullet-notes 2.7): a plate falling flat at 60 m/s onto a 5 cm slab moves 1 m per 1/60 s
+// step and tunnels through with discrete detection; with the plate's CCD settings it is stopped.
+TEST(Plate, CcdStopsTunnellingThroughAThinSlab)
+{
+	for (bool ccd : {false, true})
+	{
+		test::WorldTestOptions o;
+		o.ground = false;
+		test::WorldTestContext ctx(nullptr, nullptr, o);
+		ctx.addStaticBox(btVector3(5, 0.025, 5), btVector3(0, 0, 0));  // slab y in [-0.025, 0.025]
+		PlateDef def;
+		def.x_WP = btVector3(0, 2.5, 0);
+		def.v_WP = btVector3(0, -60, 0);
+		def.ccd = ccd;
+		Plate& p = ctx.addPlate(def);
+		ctx.run(1.0 / 60, 30);
+		const double y = p.body()->getCenterOfMassPosition().y();
+		if (ccd)
+		{
+			EXPECT_GT(y, 0.0) << "stopped on top of the slab";
+			EXPECT_LT(y, 0.2);
+			EXPECT_TRUE(ctx.plugin().impact(0).happened);
+		}
+		else
+			EXPECT_LT(y, -1.0) << "tunnelled without CCD";
+	}
+}
+
 }  // namespace
 }  // namespace wb
