@@ -118,7 +118,10 @@ PlateCoefficients staticCoefficientsSinCos(double sinA, double cosA, double cn90
 	PlateCoefficients c;
 	c.cd = cn * as;
 	c.cl = cn * cosA * sgn(sinA);
-	c.cm = -cn * centreOfPressureRatioAbs(as, ac) * sgn(sinA) * sgn(cosA);
+	// |cos a| <= 1e-12 is broadside: no centre-of-pressure offset (the same tie rule as the vector
+	// form, so 2D and 3D models agree where rounding decides the sign)
+	const double sc = (ac > kBroadsideCos) ? sgn(cosA) : 0.0;
+	c.cm = -cn * centreOfPressureRatioAbs(as, ac) * sgn(sinA) * sc;
 	return c;
 }
 
@@ -154,7 +157,7 @@ StaticPlateLoad staticPlateLoad(const btVector3& Wv_W, const btMatrix3x3& R_WP, 
 	const double cn = normalForceCoefficientAbsSin(out.sinA, cn90);
 	out.F_W = (q * g.area() * cn * sgn(Wn)) * n;
 	// no in-plane part (wind along the normal, to rounding): r_cp = 0
-	if (ip > 1e-12 * V)
+	if (ip > kBroadsideCos * V)
 	{
 		// centre of pressure e u_up toward the upwind edge; chord of the planform along u_up
 		const btVector3 u_up = inPlane * (-1.0 / ip);

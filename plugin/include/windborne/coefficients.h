@@ -27,6 +27,10 @@ constexpr double kMinRelativeSpeed = 1e-12;
 // Floor of V in omega* = omega L / V [m/s] (qs-models.md section 2).
 constexpr double kOmegaStarSpeedFloor = 1e-6;
 
+// |cos alpha| at or below this is broadside: the centre-of-pressure offset is taken as zero
+// (e/L < 2e-13 there), in the 2D projections and the vector form alike.
+constexpr double kBroadsideCos = 1e-12;
+
 // Wraps an angle [rad] into (-pi, pi]. Non-finite input gives NaN.
 double wrapAngle(double a);
 
@@ -70,7 +74,7 @@ double meanStaticDrag(double cn90 = kCn90Default);
 // F_N = q A C_N sgn(Wv.n) n applied at r_cp = e u_up, M = r_cp x F_N, where n is the plate normal
 // (body y), u_up the unit in-plane vector toward the upwind edge (minus the in-plane part of Wv,
 // normalised) and e uses the planform chord along u_up. Wind along the normal (in-plane part
-// below 1e-12 V): r_cp = 0.
+// at or below kBroadsideCos V): r_cp = 0.
 struct StaticPlateLoad {
 	btVector3 F_W{0, 0, 0};     // [N]
 	btVector3 M_W{0, 0, 0};     // about the centroid [N m]
