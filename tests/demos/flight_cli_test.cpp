@@ -262,6 +262,9 @@ TEST(FlightCli, BadInputExitsTwoWithOneLineAndNoFiles)
 	    {{"--coefficients", "does_not_exist.csv"}, "--coefficients"},
 	    {{"--dt", "0.01"}, "--dt"},         // (pi/4) / (4 * 20 / 1) = 9.8e-3 s
 	    {{"--dt", "0"}, "--dt"},
+	    // passes the a-priori bound, but a 10 g plate spins past pi/4 per step at once: the
+	    // plugin's rotation guard (wb::SimulationError) is reported as a --dt error
+	    {{"--mass", "0.01", "--dt", "9.5e-3"}, "--dt"},
 	    {{"--every", "0"}, "--every"},
 	    {{"--every", "1.5"}, "--every"},
 	    {{"--duration", "0"}, "--duration"},
