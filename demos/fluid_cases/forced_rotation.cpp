@@ -1,0 +1,268 @@
+// wb_fluid forced-rotation: a flat plate spun about its span axis (world +Z) at a prescribed
+// rate in a uniform stream, the seed's forced-rotation procedure (Kakimpa et al. 2012 Sect. 4.2.1,
+// Figs 6-7).
+//
+//   wb_fluid forced-rotation [--omega-star 0.75] [--dim 2|3] [--n 24] [--re 1e5]
+//                            [--thickness 0.0254] [--cycles 2] [--transient 1]
+//                            [--les vreman|wale|none] [--advection central|quick]
+//                            [--sweep 1 [--omega-list 0.1,0.25,...]] --out DIR
+//
+// L = 1 m chord (and span W = L in 3D), U = 1 m/s, omega = omega* U / L > 0 (counter-clockwise
+// about +Z). Coefficients as qs-models.md section 2 with the wind w = +X: C_D = F_x / (q A),
+// C_L = F_y / (q A) (lift along Z x w = +Y), C_M = M_z / (q A L), q = rho U^2 / 2, A = L W
+// (2D: A = L per unit depth). Means and rms (sqrt of the mean square, which includes the mean,
+// as qs-models.md section 4) are time averages over whole rotations after the transient ones.
+// The sweep also writes coefficients.csv in the qs-models.md section 4 table format, where the
+// mean lift is the Magnus-sense magnitude (CL_mean = -s C_L,mean with s = sgn omega = +1) and
+// the mean moment is s C_M,mean.
+#include "ibm_cases_common.h"
+
+#include "windborne/fluid/les.h"
+
+#include <cstdio>
+#include <sstream>
+
+using namespace wb::fluid;
+namespace ic = wb::fluid_cases::ibm;
+
+namespace {
+
+const double kPi = 3.14159265358979323846;
+
+struct RotationResult
+{
+	double omegaStar = 0.0;
+	double cdMean = 0.0, clMean = 0.0, cmMean = 0.0, cdRms = 0.0, clRms = 0.0, cmRms = 0.0;
+	double cycles = 0.0;
+	long steps = 0;
+	std::size_t cells = 0;
+	double wall = 0.0;
+	double slipMax = 0.0;
+	std::vector<double> t, cd, cl, cm;
+};
+
+RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omegaStar)
+{
+	const int dim = opts.extraInt("dim", 2);
+	if (dim != 2 && dim != 3)
+		throw InputError("--dim = " + std::to_string(dim) + " is out of range: must be 2 or 3");
+	if (!(omegaStar > 0.0 && omegaStar <= 10.0))
+		throw InputError("--omega-star = " + std::to_string(omegaStar) + " is out of range: must be in (0, 10]");
+	const int n = opts.n > 0 ? opts.n : (dim == 2 ? 24 : 10);
+	const double re = opts.re > 0.0 ? opts.re : 1e5;
+	const double L = 1.0, U = 1.0;
+	const double thickness = opts.extraDouble("thickness", 0.0254) * L;
+	const double cycles = ic::positiveOption(opts, "cycles", 2.0);
+	const double transient = opts.extraDouble("transient", 1.0);
+
+	SolverDef def;
+	def.grid.dim = dim;
+	const double up = dim == 2 ? 6.0 : 4.0, down = dim == 2 ? 14.0 : 8.0, half = dim == 2 ? 6.0 : 4.0;
+	const double halfZ = 3.0;
+	def.grid.lx = (up + down) * L;
+	def.grid.ly = 2.0 * half * L;
+	def.grid.nx = int(std::lround((up + down) * n));
+	def.grid.ny = int(std::lround(2.0 * half * n));
+	if (dim == 3)
+	{
+		def.grid.lz = 2.0 * halfZ * L;
+		def.grid.nz = int(std::lround(2.0 * halfZ * n));
+	}
+	def.grid.origin_F = {-up * L, -half * L, dim == 3 ? -halfZ * L : 0.0};
+	ic::tunnelBoundaries(def, U);
+	def.nu = U * L / re;
+	def.rho = 1.0;
+	def.threads = opts.threads;
+	const std::string adv = opts.extraString("advection", "central");
+	if (adv != "central" && adv != "quick")
+		throw InputError("--advection = '" + adv + "' is out of range: must be central or quick");
+	def.advection = adv == "quick" ? Advection::Quick : Advection::Central;
+	Solver solver(def);
+	LesDef les;
+	les.model = sgsModelFromName(opts.extraString("les", "vreman"));
+	attachLes(solver, les);
+	ic::uniformStart(solver, U);
+
+	ImmersedBoundary ibm = makeImmersedBoundary(solver);
+	BodyDef body;
+	body.name = "plate";
+	body.shape.kind = ShapeKind::Plate;
+	body.shape.size = Eigen::Vector3d(L, thickness, L);
+	const double omega = omegaStar * U / L;
+	body.state.w_WB = Eigen::Vector3d(0.0, 0.0, omega);
+	const int id = ibm.addBody(body);
+	attachToSolver(solver, ibm);
+
+	const double period = 2.0 * kPi / omega;
+	const double tA = transient * period, tB = tA + cycles * period;
+	const double A = dim == 2 ? L : L * L;
+	const double q = 0.5 * def.rho * U * U;
+	RotationResult r;
+	r.omegaStar = omegaStar;
+	ic::Stopwatch clock;
+	double sw = 0.0, s[6] = {0, 0, 0, 0, 0, 0};
+	while (opts.steps >= 0 ? r.steps < opts.steps : solver.time() < tB - 1e-12)
+	{
+		double dt = opts.dt;
+		if (dt <= 0.0)
+			dt = solver.adaptiveDt();
+		// land exactly on the window edges so that the averages cover whole rotations
+		const double t0 = solver.time();
+		if (t0 < tA && t0 + dt > tA)
+			dt = tA - t0;
+		else if (t0 < tB && t0 + dt > tB)
+			dt = tB - t0;
+		solver.step(dt);
+		++r.steps;
+		const BodyLoads& Ld = ibm.loads(id);
+		const double c[3] = {Ld.F_W.x() / (q * A), Ld.F_W.y() / (q * A), Ld.M_W.z() / (q * A * L)};
+		r.t.push_back(solver.time());
+		r.cd.push_back(c[0]);
+		r.cl.push_back(c[1]);
+		r.cm.push_back(c[2]);
+		if (solver.time() > tA + 1e-12)
+		{
+			// the step's loads are its mean impulse: weight by dt
+			const double h = solver.lastDt();
+			for (int k = 0; k < 3; ++k)
+			{
+				s[k] += c[k] * h;
+				s[3 + k] += c[k] * c[k] * h;
+			}
+			sw += h;
+			r.slipMax = std::max(r.slipMax, Ld.slipAfter / U);
+		}
+	}
+	r.wall = clock.seconds();
+	r.cells = solver.grid().cells();
+	r.cycles = sw / period;
+	if (sw > 0.0)
+	{
+		r.cdMean = s[0] / sw;
+		r.clMean = s[1] / sw;
+		r.cmMean = s[2] / sw;
+		r.cdRms = std::sqrt(s[3] / sw);
+		r.clRms = std::sqrt(s[4] / sw);
+		r.cmRms = std::sqrt(s[5] / sw);
+	}
+	else
+		r.cdMean = r.clMean = r.cmMean = r.cdRms = r.clRms = r.cmRms = std::nan("");
+	return r;
+}
+
+std::vector<double> parseList(const std::string& text)
+{
+	std::vector<double> out;
+	std::stringstream ss(text);
+	std::string item;
+	while (std::getline(ss, item, ','))
+	{
+		std::size_t used = 0;
+		double v = 0.0;
+		try
+		{
+			v = std::stod(item, &used);
+		}
+		catch (const std::exception&)
+		{
+			used = 0;
+		}
+		if (used != item.size() || !(v > 0.0))
+			throw InputError("--omega-list entry '" + item + "' is out of range: must be a number > 0");
+		out.push_back(v);
+	}
+	return out;
+}
+
+}  // namespace
+
+WB_FLUID_CASE(runForcedRotation, "forced-rotation",
+              "plate spun about its span axis; --omega-star W, --dim 2|3, --sweep 1 for the coefficient table")
+{
+	const bool sweep = opts.extraInt("sweep", 0) != 0;
+	if (!sweep)
+	{
+		const RotationResult r = runOne(opts, opts.extraDouble("omega-star", 0.75));
+		std::vector<std::vector<double>> rows;
+		for (std::size_t i = 0; i < r.t.size(); ++i)
+			rows.push_back({r.t[i], r.cd[i], r.cl[i], r.cm[i]});
+		writeCsv(opts.path("forces.csv"), {"t", "cd", "cl", "cm"}, rows);
+		char title[96];
+		std::snprintf(title, sizeof title, "forced rotation, omega* = %.3g", r.omegaStar);
+		ic::plotHistory(opts.path("forced_rotation_forces.png"), title, r.t, {r.cd, r.cl, r.cm},
+		                {"C_D", "C_L", "C_M"});
+		result.set("cells", double(r.cells));
+		result.set("steps", double(r.steps));
+		result.set("wall_seconds", r.wall);
+		result.set("omega_star", r.omegaStar);
+		result.set("cd_mean", r.cdMean);
+		result.set("cl_mean", r.clMean);
+		result.set("cm_mean", r.cmMean);
+		result.set("cd_rms", r.cdRms);
+		result.set("cl_rms", r.clRms);
+		result.set("cm_rms", r.cmRms);
+		result.set("cycles_averaged", r.cycles);
+		result.set("slip_after_forcing_max", r.slipMax);
+		return;
+	}
+	const std::vector<double> list =
+	    parseList(opts.extraString("omega-list", "0.1,0.25,0.4,0.55,0.7,0.85,1.0,1.2,1.5,2.0,2.5"));
+	std::vector<std::vector<double>> table, signedRows;
+	double wall = 0.0, cellSteps = 0.0;
+	long steps = 0;
+	std::size_t cells = 0;
+	std::vector<double> ws, cds, cls, cms, cdr, clr, cmr;
+	for (double w : list)
+	{
+		const RotationResult r = runOne(opts, w);
+		std::fprintf(stderr, "forced-rotation omega* = %.3f: CD %.3f CL %.3f CM %.4f (rms %.3f %.3f %.4f), %ld steps, %.1f s\n",
+		             w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.steps, r.wall);
+		// qs-models.md section 4 columns (s = sgn omega = +1 here)
+		table.push_back({w, r.cdMean, -r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms});
+		signedRows.push_back({w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.cycles, double(r.steps)});
+		ws.push_back(w);
+		cds.push_back(r.cdMean);
+		cls.push_back(r.clMean);
+		cms.push_back(r.cmMean);
+		cdr.push_back(r.cdRms);
+		clr.push_back(r.clRms);
+		cmr.push_back(r.cmRms);
+		wall += r.wall;
+		steps += r.steps;
+		cells = r.cells;
+		cellSteps += double(r.cells) * double(r.steps);
+	}
+	writeCsv(opts.path("coefficients.csv"), {"omega_star", "CD_mean", "CL_mean", "CM_mean", "CD_rms", "CL_rms", "CM_rms"},
+	         table);
+	writeCsv(opts.path("sweep_signed.csv"),
+	         {"omega_star", "cd_mean", "cl_mean", "cm_mean", "cd_rms", "cl_rms", "cm_rms", "cycles", "steps"}, signedRows);
+	ic::plotHistory(opts.path("forced_rotation_means.png"), "forced rotation: cycle means (signed, omega > 0)", ws,
+	                {cds, cls, cms}, {"C_D mean", "C_L mean", "C_M mean"}, "omega* = omega L / U");
+	ic::plotHistory(opts.path("forced_rotation_rms.png"), "forced rotation: cycle rms", ws, {cdr, clr, cmr},
+	                {"C_D rms", "C_L rms", "C_M rms"}, "omega* = omega L / U");
+	// the zero of the mean moment, by linear interpolation between the first sign change
+	double zero = std::nan("");
+	for (std::size_t k = 1; k < ws.size(); ++k)
+		if (cms[k - 1] > 0.0 && cms[k] <= 0.0)
+		{
+			zero = ws[k - 1] + (ws[k] - ws[k - 1]) * cms[k - 1] / (cms[k - 1] - cms[k]);
+			break;
+		}
+	result.set("cells", double(cells));
+	result.set("steps", double(steps));
+	result.set("wall_seconds", wall);
+	// the driver's ns_per_cell_step uses cells * steps of the last run; this is the sweep's own
+	result.set("sweep_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * wall / cellSteps : std::nan(""));
+	result.set("cm_zero_omega_star", zero);
+	std::string arr = "[";
+	for (std::size_t k = 0; k < ws.size(); ++k)
+	{
+		char buf[256];
+		std::snprintf(buf, sizeof buf,
+		              "%s{\"omega_star\": %.6g, \"cd_mean\": %.6g, \"cl_mean\": %.6g, \"cm_mean\": %.6g, "
+		              "\"cd_rms\": %.6g, \"cl_rms\": %.6g, \"cm_rms\": %.6g}",
+		              k ? ", " : "", ws[k], cds[k], cls[k], cms[k], cdr[k], clr[k], cmr[k]);
+		arr += buf;
+	}
+	result.setRaw("sweep", arr + "]");
+}

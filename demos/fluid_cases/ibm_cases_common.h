@@ -1,0 +1,128 @@
+// wb_fluid immersed-body cases (cylinder, plate, forced-rotation): shared set-up and statistics.
+// Header-only so that each case file stays self-contained; everything is inline.
+#ifndef WINDBORNE_DEMOS_IBM_CASES_COMMON_H
+#define WINDBORNE_DEMOS_IBM_CASES_COMMON_H
+
+#include "fluid_case.h"
+#include "plot.h"
+
+#include "windborne/fluid/ibm.h"
+#include "windborne/fluid/io.h"
+#include "windborne/fluid/solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace wb::fluid_cases::ibm {
+
+// a wind tunnel: uniform inflow U_W at x-min, convective outflow at x-max, free-slip elsewhere
+inline void tunnelBoundaries(wb::fluid::SolverDef& def, double U)
+{
+	using wb::fluid::BcType;
+	for (auto& bc : def.bc)
+		bc.type = BcType::FreeSlip;
+	def.bc[0].type = BcType::Inflow;
+	def.bc[0].inflow_velocity_W = {U, 0.0, 0.0};
+	def.bc[1].type = BcType::Outflow;
+}
+
+// initial condition: the uniform stream everywhere, projected
+inline void uniformStart(wb::fluid::Solver& s, double U)
+{
+	s.u().fill(U);
+	s.v().fill(0.0);
+	s.w().fill(0.0);
+	s.applyBoundaryConditions();
+	s.projectInitial();
+	s.applyBoundaryConditions();
+}
+
+// mean of x over [i0, end)
+inline double mean(const std::vector<double>& x, std::size_t i0 = 0)
+{
+	double s = 0.0;
+	for (std::size_t i = i0; i < x.size(); ++i)
+		s += x[i];
+	return x.size() > i0 ? s / double(x.size() - i0) : std::nan("");
+}
+
+// root mean square sqrt(mean(x^2)) over [i0, end) (the "rms" of qs-models.md section 4, which
+// includes the mean: Crms^2 = Cbar^2 + variance)
+inline double rms(const std::vector<double>& x, std::size_t i0 = 0)
+{
+	double s = 0.0;
+	for (std::size_t i = i0; i < x.size(); ++i)
+		s += x[i] * x[i];
+	return x.size() > i0 ? std::sqrt(s / double(x.size() - i0)) : std::nan("");
+}
+
+// times of the upward zero crossings of x - mean(x) at or after index i0 (linear interpolation)
+inline std::vector<double> upCrossings(const std::vector<double>& t, const std::vector<double>& x, std::size_t i0)
+{
+	const double m = mean(x, i0);
+	std::vector<double> out;
+	for (std::size_t i = std::max<std::size_t>(i0, 1); i < x.size(); ++i)
+	{
+		const double a = x[i - 1] - m, b = x[i] - m;
+		if (a < 0.0 && b >= 0.0)
+			out.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-a) / (b - a));
+	}
+	return out;
+}
+
+// the stepping loop's wall clock
+class Stopwatch
+{
+public:
+	Stopwatch() : m_t0(std::chrono::steady_clock::now()) {}
+	double seconds() const
+	{
+		return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count();
+	}
+
+private:
+	std::chrono::steady_clock::time_point m_t0;
+};
+
+// a time-history plot of several coefficient series into DIR/name.png
+inline void plotHistory(const std::string& path, const std::string& title, const std::vector<double>& t,
+                        const std::vector<std::vector<double>>& ys, const std::vector<std::string>& labels,
+                        const std::string& xLabel = "t U / L")
+{
+	wb::Canvas canvas(900, 500);
+	wb::Plot plot;
+	plot.title = title;
+	plot.xLabel = xLabel;
+	plot.yLabel = "coefficient";
+	const wb::Rgb colours[] = {{200, 30, 30}, {30, 90, 200}, {20, 150, 60}, {120, 60, 160}};
+	for (std::size_t k = 0; k < ys.size(); ++k)
+	{
+		wb::PlotSeries s;
+		s.x = t;
+		s.y = ys[k];
+		s.color = colours[k % 4];
+		s.thickness = 2;
+		s.label = labels[k];
+		plot.series.push_back(s);
+	}
+	plot.legend = wb::LegendCorner::TopRight;
+	wb::drawPlot(canvas, 0, 0, 900, 500, plot);
+	canvas.writePng(path);
+}
+
+// refuses non-positive / non-finite numeric options with the option's name and the range
+inline double positiveOption(const FluidCaseOptions& opts, const std::string& key, double fallback)
+{
+	const double v = opts.extraDouble(key, fallback);
+	if (!(v > 0.0) || !std::isfinite(v))
+		throw wb::fluid::InputError("--" + key + " = " + std::to_string(v) + " is out of range: must be > 0");
+	return v;
+}
+
+}  // namespace wb::fluid_cases::ibm
+
+#endif

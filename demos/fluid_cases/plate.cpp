@@ -1,0 +1,123 @@
+// wb_fluid plate: a square flat plate normal to a uniform stream (3D; --dim 2 for the 2D strip),
+// LES at high Reynolds number, immersed boundary.
+//
+//   wb_fluid plate [--dim 3|2] [--n 10] [--re 1e5] [--t-end 40] [--t-avg 15]
+//                  [--thickness 0.0254] [--les vreman|wale|none] [--advection central|quick]
+//                  [--length 14] [--height 7] [--width 7] [--steps K] --out DIR
+//
+// L = W = 1 m, U = 1 m/s, nu = U L / Re, the plate normal along +X (the wind), centred at the
+// origin; box x in [-4, length - 4] L, y in [-height/2, height/2] L, z likewise with width.
+// Reference: Cd 1.17-1.18 (Hoerner 1965, thin square plate, high Re; fluid-benchmarks.md C.5);
+// OpenFOAM coarse URANS on the same problem 1.31 (fluid-benchmarks.md B.5). 2D strip: Cd about
+// 1.9-2.0 in experiment, 2D simulations overpredict (2.4-2.9, Najjar & Vanka 1995).
+// Figures: cd_mean (time mean for t >= t-avg), cl_mean, cs_mean (side force), cd_rms and
+// plate_forces.png, forces.csv.
+#include "ibm_cases_common.h"
+
+#include "windborne/fluid/les.h"
+
+using namespace wb::fluid;
+namespace ic = wb::fluid_cases::ibm;
+
+WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e5 (immersed); --dim 3|2, --n L/dx")
+{
+	const int dim = opts.extraInt("dim", 3);
+	if (dim != 2 && dim != 3)
+		throw InputError("--dim = " + std::to_string(dim) + " is out of range: must be 2 or 3");
+	const int n = opts.n > 0 ? opts.n : (dim == 3 ? 10 : 32);
+	const double re = opts.re > 0.0 ? opts.re : 1e5;
+	const double L = 1.0, U = 1.0;
+	const double tEnd = ic::positiveOption(opts, "t-end", 40.0);
+	const double tAvg = opts.extraDouble("t-avg", 15.0);
+	const double length = ic::positiveOption(opts, "length", dim == 3 ? 14.0 : 24.0);
+	const double height = ic::positiveOption(opts, "height", dim == 3 ? 7.0 : 20.0);
+	const double width = ic::positiveOption(opts, "width", 7.0);
+
+	SolverDef def;
+	def.grid.dim = dim;
+	def.grid.lx = length * L;
+	def.grid.ly = height * L;
+	def.grid.nx = int(std::lround(length * n));
+	def.grid.ny = int(std::lround(height * n));
+	if (dim == 3)
+	{
+		def.grid.lz = width * L;
+		def.grid.nz = int(std::lround(width * n));
+	}
+	def.grid.origin_F = {-4.0 * L, -0.5 * height * L, dim == 3 ? -0.5 * width * L : 0.0};
+	ic::tunnelBoundaries(def, U);
+	def.nu = U * L / re;
+	def.rho = 1.0;
+	def.threads = opts.threads;
+	const std::string adv = opts.extraString("advection", "central");
+	if (adv != "central" && adv != "quick")
+		throw InputError("--advection = '" + adv + "' is out of range: must be central or quick");
+	def.advection = adv == "quick" ? Advection::Quick : Advection::Central;
+	Solver solver(def);
+	LesDef les;
+	les.model = sgsModelFromName(opts.extraString("les", "vreman"));
+	attachLes(solver, les);
+	ic::uniformStart(solver, U);
+
+	ImmersedBoundary ibm = makeImmersedBoundary(solver);
+	BodyDef body;
+	body.name = "plate";
+	body.shape.kind = ShapeKind::Plate;
+	body.shape.size = Eigen::Vector3d(L, opts.extraDouble("thickness", 0.0254) * L, L);
+	// body y (the normal) along world +X: rotate by -90 degrees about +Z (chord along world Y)
+	body.state.R_WB = Eigen::AngleAxisd(-0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+	const int id = ibm.addBody(body);
+	attachToSolver(solver, ibm);
+
+	const double A = dim == 3 ? L * L : L;
+	const double q = 0.5 * def.rho * U * U;
+	std::vector<double> t, cd, cl, cs, h;
+	ic::Stopwatch clock;
+	long steps = 0;
+	double slipMax = 0.0;
+	while (opts.steps >= 0 ? steps < opts.steps : solver.time() < tEnd)
+	{
+		solver.step(opts.dt);
+		++steps;
+		const BodyLoads& Ld = ibm.loads(id);
+		t.push_back(solver.time());
+		h.push_back(solver.lastDt());
+		cd.push_back(Ld.F_W.x() / (q * A));
+		cl.push_back(Ld.F_W.y() / (q * A));
+		cs.push_back(Ld.F_W.z() / (q * A));
+		if (solver.time() > tAvg)
+			slipMax = std::max(slipMax, Ld.slipAfter / U);
+	}
+	const double wall = clock.seconds();
+	double sw = 0.0, sd = 0.0, sl = 0.0, ss = 0.0, sd2 = 0.0;
+	for (std::size_t i = 0; i < t.size(); ++i)
+		if (t[i] > tAvg)
+		{
+			sw += h[i];
+			sd += cd[i] * h[i];
+			sl += cl[i] * h[i];
+			ss += cs[i] * h[i];
+			sd2 += cd[i] * cd[i] * h[i];
+		}
+	std::vector<std::vector<double>> rows;
+	for (std::size_t i = 0; i < t.size(); ++i)
+		rows.push_back({t[i], cd[i], cl[i], cs[i]});
+	writeCsv(opts.path("forces.csv"), {"t", "cd", "cl", "cs"}, rows);
+	ic::plotHistory(opts.path("plate_forces.png"), dim == 3 ? "square plate normal to the flow" : "2D strip normal to the flow",
+	                t, {cd, cl}, {"C_D", "C_L"});
+	result.set("cells", double(solver.grid().cells()));
+	result.set("steps", double(steps));
+	result.set("wall_seconds", wall);
+	result.set("cd_mean", sw > 0.0 ? sd / sw : std::nan(""));
+	result.set("cl_mean", sw > 0.0 ? sl / sw : std::nan(""));
+	result.set("cs_mean", sw > 0.0 ? ss / sw : std::nan(""));
+	result.set("cd_rms", sw > 0.0 ? std::sqrt(sd2 / sw) : std::nan(""));
+	result.set("averaged_time", sw);
+	result.set("dim", double(dim));
+	result.set("re", re);
+	result.set("l_over_dx", double(n));
+	result.set("les", sgsModelName(les.model));
+	result.set("advection", adv);
+	result.set("markers", double(ibm.markers(id).size()));
+	result.set("slip_after_forcing_max", slipMax);
+}
