@@ -162,32 +162,32 @@ TEST(Trajectory, Qs2ConvergesAtFirstOrderToRk4)
 	TestQs2Model restated;
 	for (ForceModel* model : {registryQs2.get(), static_cast<ForceModel*>(&restated)})
 	{
-	SCOPED_TRACE(model->name());
-	const double U = 20, T = 1.0, alpha0 = 30 * M_PI / 180;
-	const PlateDef def = referencePlate(alpha0, 50);
-	const Plate3dof p{1.0, 1.0, 3.0, plateInertia(def.geometry, 3.0).z(), U};
-	const State ref = rk4Reference(p, {0, 50, -alpha0, 0, 0, 0}, T, 1e-4);
-	// the RK4 reference itself is converged far below the Bullet errors (its order drops where
-	// s = sgn(omega) of Eq 29 jumps, at the start from rest: 7e-5 m between h = 2e-4 and 1e-4)
-	const State ref2 = rk4Reference(p, {0, 50, -alpha0, 0, 0, 0}, T, 2e-4);
-	EXPECT_LT(std::hypot(ref[0] - ref2[0], ref[1] - ref2[1]), 2e-4);
+		SCOPED_TRACE(model->name());
+		const double U = 20, T = 1.0, alpha0 = 30 * M_PI / 180;
+		const PlateDef def = referencePlate(alpha0, 50);
+		const Plate3dof p{1.0, 1.0, 3.0, plateInertia(def.geometry, 3.0).z(), U};
+		const State ref = rk4Reference(p, {0, 50, -alpha0, 0, 0, 0}, T, 1e-4);
+		// the RK4 reference itself is converged far below the Bullet errors (its order drops where
+		// s = sgn(omega) of Eq 29 jumps, at the start from rest: 7e-5 m between h = 2e-4 and 1e-4)
+		const State ref2 = rk4Reference(p, {0, 50, -alpha0, 0, 0, 0}, T, 2e-4);
+		EXPECT_LT(std::hypot(ref[0] - ref2[0], ref[1] - ref2[1]), 2e-4);
 
-	std::vector<double> err;
-	for (double dt : {1.0 / 120, 1.0 / 240, 1.0 / 480})
-	{
-		const Flight f = flyBullet(model, def, U, dt, T);
-		err.push_back(std::hypot(f.x - ref[0], f.y - ref[1]) + std::fabs(f.theta - ref[2]));
-	}
-	std::printf("[measured] %s flight 1 s, |error| at dt = 1/120, 1/240, 1/480: %.3e %.3e %.3e, ratios %.3f %.3f\n",
-	            model->name().c_str(), err[0], err[1], err[2], err[0] / err[1], err[1] / err[2]);
-	EXPECT_GT(err[0] / err[1], 1.7);
-	EXPECT_LT(err[0] / err[1], 2.3);
-	EXPECT_GT(err[1] / err[2], 1.7);
-	EXPECT_LT(err[1] / err[2], 2.3);
-	EXPECT_LT(err[2], 0.1);  // and it is small: 6 cm + rad over a 1 s flight at 1/480 s
-	// the flight really moved and turned (the comparison is not trivial)
-	EXPECT_GT(ref[0], 2.0);
-	EXPECT_GT(std::fabs(ref[2] + alpha0), 1.0);
+		std::vector<double> err;
+		for (double dt : {1.0 / 120, 1.0 / 240, 1.0 / 480})
+		{
+			const Flight f = flyBullet(model, def, U, dt, T);
+			err.push_back(std::hypot(f.x - ref[0], f.y - ref[1]) + std::fabs(f.theta - ref[2]));
+		}
+		std::printf("[measured] %s flight 1 s, |error| at dt = 1/120, 1/240, 1/480: %.3e %.3e %.3e, ratios %.3f %.3f\n",
+		            model->name().c_str(), err[0], err[1], err[2], err[0] / err[1], err[1] / err[2]);
+		EXPECT_GT(err[0] / err[1], 1.7);
+		EXPECT_LT(err[0] / err[1], 2.3);
+		EXPECT_GT(err[1] / err[2], 1.7);
+		EXPECT_LT(err[1] / err[2], 2.3);
+		EXPECT_LT(err[2], 0.1);  // and small: |dx| [m] + |dtheta| [rad] = 0.06 after 1 s at 1/480 s
+		// the flight really moved and turned (the comparison is not trivial)
+		EXPECT_GT(ref[0], 2.0);
+		EXPECT_GT(std::fabs(ref[2] + alpha0), 1.0);
 	}
 }
 
