@@ -10,14 +10,20 @@ std::vector<double> niceTicks(double lo, double hi, int target)
 {
 	std::vector<double> ticks;
 	if (!std::isfinite(lo) || !std::isfinite(hi) || hi <= lo || target < 1) return ticks;
+	// the 1, 2, 2.5, 5 x 10^k step whose tick count is closest to target (ties: more ticks)
 	const double raw = (hi - lo) / target;
 	const double mag = std::pow(10.0, std::floor(std::log10(raw)));
 	double step = mag;
-	for (double m : {1.0, 2.0, 2.5, 5.0, 10.0})
-		if (m * mag >= raw) {
-			step = m * mag;
-			break;
+	int bestMiss = 1 << 30;
+	for (double m : {0.5, 1.0, 2.0, 2.5, 5.0, 10.0}) {
+		const double st = m * mag;
+		const int count = static_cast<int>(std::floor(hi / st + 1e-9) - std::ceil(lo / st - 1e-9)) + 1;
+		const int miss = std::abs(count - target);
+		if (miss < bestMiss) {
+			bestMiss = miss;
+			step = st;
 		}
+	}
 	const double first = std::ceil(lo / step - 1e-9) * step;
 	for (int k = 0;; ++k) {
 		const double v = first + k * step;
