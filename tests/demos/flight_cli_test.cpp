@@ -223,6 +223,29 @@ TEST(FlightCli, BallisticFallTimeMatchesClosedForm)
 	}
 }
 
+// Tachikawa similarity through the tool (qs-models.md section 1): a plate 4 times larger in every
+// length, in a wind 2 times faster (same Fr_L), 64 times heavier (same K and D), released 4 times
+// higher with a step 2 times longer, flies the same dimensionless flight: the summary's groups,
+// t*, Kx* and Kt* at landing and omega* agree to rounding.
+TEST(FlightCli, DimensionlessSummaryIsScaleInvariant)
+{
+	TempDir d1("wb_flight_sim1"), d4("wb_flight_sim4");
+	const Flight a = fly(d1, {"--alpha0", "40"});
+	const Flight b = fly(d4, {"--alpha0", "40", "--length", "4", "--width", "4", "--thickness", "0.1016", "--mass", "192",
+	                          "--wind", "40", "--height", "40", "--dt", "2e-3"});
+	for (const char* k : {"K", "Fr_L", "D", "t_star", "Kt_star_end", "Kx_star_end", "omega_star_mean"})
+		EXPECT_NEAR(b.summary[k].asNumber(), a.summary[k].asNumber(), 1e-6 * std::fabs(a.summary[k].asNumber()) + 1e-9) << k;
+	EXPECT_EQ(a.summary["steps"].asNumber(), b.summary["steps"].asNumber());
+	EXPECT_EQ(a.summary["flight_mode"].asString(), b.summary["flight_mode"].asString());
+	// the trajectories in x / L against t U / L, row by row
+	ASSERT_EQ(a.csv.rows.size(), b.csv.rows.size());
+	for (std::size_t i = 0; i < a.csv.rows.size(); i += 97) {
+		EXPECT_NEAR(b.csv.rows[i][T] * 40 / 4, a.csv.rows[i][T] * 20 / 1, 1e-9) << i;
+		EXPECT_NEAR(b.csv.rows[i][X] / 4, a.csv.rows[i][X], 1e-6 * (1 + std::fabs(a.csv.rows[i][X]))) << i;
+		EXPECT_NEAR(b.csv.rows[i][Y] / 4, a.csv.rows[i][Y], 1e-6 * (1 + std::fabs(a.csv.rows[i][Y]))) << i;
+	}
+}
+
 // In 3D the yaw turns the pitched plate about world +Y: q0 = q(+Y, yaw) q(+Z, -alpha0).
 TEST(FlightCli, YawedInitialOrientationForQs3d)
 {
