@@ -284,6 +284,43 @@ RotatingValues RotatingCoefficients::at(double omegaStar) const
 	return r;
 }
 
+RotatingValues RotatingCoefficients::meansAt(double omegaStar) const
+{
+	if (!m_rows.empty()) return at(omegaStar);
+	// section 4 ESTIMATE means only
+	const double w = std::fabs(omegaStar), wm = w / 0.75;
+	RotatingValues r;
+	r.cd_mean = 0.63 + 0.60 * (1.0 - std::exp(-w / 0.6));
+	r.cl_mean = 0.90 * (1.0 - std::exp(-w / 0.4));
+	r.cm_mean = 0.04 * (1.0 - wm * wm);
+	return r;
+}
+
+RotatingSinusoid RotatingCoefficients::sinusoidAt(double omegaStar) const
+{
+	RotatingSinusoid out;
+	if (m_rows.empty())
+	{
+		// ESTIMATE: Crms^2 - Cbar^2 is the constant variance of section 4
+		const RotatingValues m = meansAt(omegaStar);
+		out.cd_mean = m.cd_mean;
+		out.cl_mean = m.cl_mean;
+		out.cm_mean = m.cm_mean;
+		out.cd_amp = 1.4142135623730951 * 0.41;
+		out.cl_amp = 1.4142135623730951 * 0.49;
+		out.cm_amp = 1.4142135623730951 * 0.0625;
+		return out;
+	}
+	const RotatingValues r = at(omegaStar);
+	out.cd_mean = r.cd_mean;
+	out.cl_mean = r.cl_mean;
+	out.cm_mean = r.cm_mean;
+	out.cd_amp = amplitude(r.cd_rms, r.cd_mean);
+	out.cl_amp = amplitude(r.cl_rms, r.cl_mean);
+	out.cm_amp = amplitude(r.cm_rms, r.cm_mean);
+	return out;
+}
+
 double RotatingCoefficients::amplitude(double rms, double mean)
 {
 	return std::sqrt(std::max(0.0, 2.0 * (rms * rms - mean * mean)));

@@ -20,7 +20,7 @@ PlateCoefficients Qs1Model::coefficients(double alpha, double omegaStar) const
 
 PlateCoefficients Qs1Model::coefficientsSinCos(double sinA, double cosA, double omegaStar) const
 {
-	const RotatingValues r = m_p.rotating.at(omegaStar);
+	const RotatingValues r = m_p.rotating.meansAt(omegaStar);
 	const double s = sgn(omegaStar);  // the seed's k1 (Eq 29)
 	PlateCoefficients c = staticCoefficientsSinCos(sinA, cosA, m_p.cn90);
 	// Eqs 4-5: C = C_s(a) - Cbar_s + C_R(omega*); the static lift and moment average to zero

@@ -19,17 +19,17 @@ PlateCoefficients Qs2Model::coefficients(double alpha, double omegaStar) const
 
 PlateCoefficients Qs2Model::coefficientsSinCos(double sinA, double cosA, double omegaStar) const
 {
-	const RotatingValues r = m_p.rotating.at(omegaStar);
+	const RotatingSinusoid r = m_p.rotating.sinusoidAt(omegaStar);
 	const double s = sgn(omegaStar);  // Eq 29: k1
 	const double sin2a = 2.0 * sinA * cosA;
 	const double cos2a = (cosA - sinA) * (cosA + sinA);
 	PlateCoefficients c;
 	// Eq 26: sin(2a - pi/2) = -cos 2a
-	c.cd = r.cd_mean - RotatingCoefficients::amplitude(r.cd_rms, r.cd_mean) * cos2a;
+	c.cd = r.cd_mean - r.cd_amp * cos2a;
 	// Eq 27 with the Magnus-sense mean lift (qs-models.md section 4)
-	c.cl = -s * r.cl_mean + RotatingCoefficients::amplitude(r.cl_rms, r.cl_mean) * sin2a;
+	c.cl = -s * r.cl_mean + r.cl_amp * sin2a;
 	// Eq 28
-	c.cm = s * r.cm_mean - RotatingCoefficients::amplitude(r.cm_rms, r.cm_mean) * sin2a;
+	c.cm = s * r.cm_mean - r.cm_amp * sin2a;
 	return c;
 }
 

@@ -42,7 +42,7 @@ AeroLoad Qs3dModel::load(const PlateGeometry& g, const BodyState& s, const btVec
 	double wr = omega_r.length();
 	if (wr <= 1e-12 * s.w_WP.length()) wr = 0;
 	const double omegaStar = wr * g.length / std::max(V, kOmegaStarSpeedFloor);
-	const RotatingValues r = m_p.rotating.at(omegaStar);
+	const RotatingValues r = m_p.rotating.meansAt(omegaStar);
 	const double qA = 0.5 * air_density * V * V * g.area();
 	out.F_W += (qA * (r.cd_mean - m_cbarDs)) * w;
 	if (wr > 0)

@@ -299,3 +299,32 @@ TEST(RotatingCoefficients, InMemoryRowsValidated)
 
 }  // namespace
 }  // namespace wb
+
+namespace wb {
+namespace {
+
+// the fast paths agree with the full evaluation
+TEST(RotatingCoefficients, MeansAndSinusoidMatchFullValues)
+{
+	RotatingRow a, b;
+	a.omega_star = 0;
+	a.v = {0.6, 0.1, 0.05, 0.8, 0.5, 0.1};
+	b.omega_star = 2;
+	b.v = {1.1, 0.9, -0.1, 1.2, 1.0, 0.12};
+	for (const RotatingCoefficients& c : {RotatingCoefficients(), RotatingCoefficients::fromRows({a, b}, "rows")})
+		for (double w : {0.0, 0.4, 1.1, 3.0})
+		{
+			const RotatingValues f = c.at(w), m = c.meansAt(w);
+			const RotatingSinusoid s = c.sinusoidAt(w);
+			EXPECT_EQ(m.cd_mean, f.cd_mean);
+			EXPECT_EQ(m.cl_mean, f.cl_mean);
+			EXPECT_EQ(m.cm_mean, f.cm_mean);
+			EXPECT_EQ(s.cm_mean, f.cm_mean);
+			EXPECT_NEAR(s.cd_amp, RotatingCoefficients::amplitude(f.cd_rms, f.cd_mean), 1e-14);
+			EXPECT_NEAR(s.cl_amp, RotatingCoefficients::amplitude(f.cl_rms, f.cl_mean), 1e-14);
+			EXPECT_NEAR(s.cm_amp, RotatingCoefficients::amplitude(f.cm_rms, f.cm_mean), 1e-14);
+		}
+}
+
+}  // namespace
+}  // namespace wb

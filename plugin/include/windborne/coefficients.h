@@ -96,6 +96,12 @@ struct RotatingValues {
 	double cd_rms = 0, cl_rms = 0, cm_rms = 0;     // Crms about zero
 };
 
+// Cycle means and the amplitudes A_X = sqrt(max(0, 2 (Crms_X^2 - Cbar_X^2))) of QS2's sinusoids [-].
+struct RotatingSinusoid {
+	double cd_mean = 0, cl_mean = 0, cm_mean = 0;
+	double cd_amp = 0, cl_amp = 0, cm_amp = 0;
+};
+
 // One row of a rotating-plate table.
 struct RotatingRow {
 	double omega_star = 0;
@@ -123,6 +129,11 @@ public:
 
 	// Values at |omegaStar| (the sign is ignored; callers apply s = sgn(omega)).
 	RotatingValues at(double omegaStar) const;
+	// The means alone (what QS1 and QS3D need; the rms fields are left 0).
+	RotatingValues meansAt(double omegaStar) const;
+	// Means and QS2 amplitudes (ESTIMATE: the amplitudes are the constants sqrt(2) 0.41,
+	// sqrt(2) 0.49, sqrt(2) 0.0625; table: from the interpolated mean and rms).
+	RotatingSinusoid sinusoidAt(double omegaStar) const;
 	// True for the ESTIMATE defaults (tools print this in their summaries).
 	bool isEstimate() const { return m_rows.empty(); }
 	// "ESTIMATE (qs-models.md section 4 defaults)" or the table's file name.
