@@ -247,7 +247,7 @@ int run(int argc, char** argv)
 	const auto t0 = std::chrono::steady_clock::now();
 	std::vector<FlightResult> rs(cs.size());
 	std::vector<std::string> errors(cs.size());
-	std::vector<char> simErr(cs.size(), 0);
+	std::vector<char> simErr(cs.size(), 0), inputErr(cs.size(), 0);
 #pragma omp parallel for schedule(dynamic, 1)
 	for (int i = 0; i < static_cast<int>(cs.size()); ++i) {
 		try {
@@ -255,6 +255,9 @@ int run(int argc, char** argv)
 		} catch (const SimulationError& e) {
 			errors[std::size_t(i)] = e.what();
 			simErr[std::size_t(i)] = 1;
+		} catch (const InputError& e) {
+			errors[std::size_t(i)] = e.what();
+			inputErr[std::size_t(i)] = 1;
 		} catch (const std::exception& e) {
 			errors[std::size_t(i)] = e.what();
 		}
@@ -266,7 +269,8 @@ int run(int argc, char** argv)
 		if (simErr[i])
 			throw InputError("--dt = " + formatNumber(base.dt) + " s: the simulation stopped in " + where + errors[i] +
 			                 " (use a smaller --dt)");
-		throw InputError(where + errors[i]);
+		if (inputErr[i]) throw InputError(where + errors[i]);
+		throw std::runtime_error(where + errors[i]);
 	}
 
 	// summary
