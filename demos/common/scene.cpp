@@ -292,6 +292,7 @@ SceneDef makeBenchmarkScene(int n, double spacing, double wind, double dt)
 		// pitch about +Z through a fixed sequence of angles in (-90, 90] deg
 		const double alpha = (-80.0 + 17.0 * (k % 10)) * SIMD_PI / 180.0;
 		p.q_WP = btQuaternion(btVector3(0, 0, 1), -alpha);
+		p.v_WP = btVector3(wind, 0, 0);
 		def.plates.push_back(p);
 	}
 	return def;

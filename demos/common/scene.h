@@ -151,8 +151,10 @@ std::string impactTableCsv(const Scene& scene);
 
 // The benchmark scene: n plates (1.0 x 1.0 x 0.0254 m, 3 kg) on a cubic lattice with `spacing`
 // [m] between centroids (far enough apart never to touch during the benchmark), starting at
-// y = 100 m, pitched by a fixed sequence of angles about +Z (planar, as QS2 requires); no ground,
-// no buildings, model qs2, uniform wind U along +X, no trajectories.
+// y = 100 m, pitched by a fixed sequence of angles about +Z (planar, as QS2 requires), drifting
+// with the wind (v_WP = U e_x: debris in transit; every plate moves more than its CCD threshold
+// per step from the start, so bare and aerodynamic runs do the same CCD work); no ground, no
+// buildings, model qs2, uniform wind U along +X, no trajectories.
 SceneDef makeBenchmarkScene(int n, double spacing = 6.0, double wind = 20.0, double dt = 1e-3);
 
 }  // namespace wb

@@ -1,0 +1,312 @@
+// bench_aero: the cost of windborne's QS2 aerodynamics on 1000 plates, against bare Bullet
+// stepping of the same scene (same world, same plates, no plugin), measured in the same run.
+//
+// The scene is makeBenchmarkScene(1000) (demos/common/scene.h): plates on a 10 x 10 x 10 lattice
+// 6 m apart, no ground, uniform wind 20 m/s, dt = 1 ms, CCD on, planar (QS2 is a 3DOF model).
+// Each repetition builds a fresh scene (untimed), steps 20 steps to warm up, then times S steps;
+// bare and aero repetitions alternate so that machine load drifts hit both alike. The ratio is
+// median(aero) / median(bare); min-based ratios printed too. A breakdown of the aero time is taken
+// from a third, instrumented scene: the plugin's pre-tick work (applyAerodynamics) and its
+// post-step impact scan (updateAction) are timed separately through wrappers, and the QS2 model
+// and the wind are timed alone with Google Benchmark.
+//
+// Times are process CPU times (all threads; OpenMP spin-waits included) because the machine is
+// shared and its wall clock mostly measures the other processes; wall times are printed too.
+// OpenMP threads default to 1 (bare Bullet is single-threaded); --threads N to change.
+//
+// Usage: bench_aero [--plates N] [--steps S] [--reps R] [--threads T] [Google Benchmark flags]
+// The LAST output line is exactly aero_overhead_ratio=<median aero CPU time / median bare CPU time>.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <ctime>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "scene.h"
+#include "windborne/errors.h"
+
+namespace {
+
+using namespace wb;
+using Clock = std::chrono::steady_clock;
+
+int gPlates = 1000;
+int gSteps = 300;
+int gReps = 7;
+
+double seconds(Clock::time_point a, Clock::time_point b)
+{
+	return std::chrono::duration<double>(b - a).count();
+}
+
+// CPU time of the whole process (all threads) [s]: on a shared, loaded machine the wall clock
+// mostly measures the other processes; the CPU time measures our work (OpenMP spin-waits included)
+double cpuNow()
+{
+	timespec ts;
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+	return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+struct Timing
+{
+	double wall = 0, cpu = 0;  // [s]
+	int ccd = 0;               // plates above the CCD motion threshold at the end
+};
+
+double median(std::vector<double> v)
+{
+	std::sort(v.begin(), v.end());
+	const std::size_t n = v.size();
+	return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+SceneDef benchScene(bool aero)
+{
+	SceneDef def = makeBenchmarkScene(gPlates);
+	def.aero = aero;
+	return def;
+}
+
+// times `steps` steps of a fresh scene after a 20-step warm-up
+Timing timeScene(bool aero, int steps)
+{
+	Scene s(benchScene(aero));
+	for (int k = 0; k < 20; ++k) s.step();
+	const auto t0 = Clock::now();
+	const double c0 = cpuNow();
+	for (int k = 0; k < steps; ++k) s.step();
+	Timing t;
+	t.cpu = cpuNow() - c0;
+	t.wall = seconds(t0, Clock::now());
+	// plates moving more than their CCD threshold in the last step (Bullet sweeps those)
+	for (int i = 0; i < s.plateCount(); ++i)
+	{
+		const btRigidBody* b = s.plate(i).body();
+		t.ccd += (b->getLinearVelocity() * s.def().dt).length2() > b->getCcdSquareMotionThreshold();
+	}
+	benchmark::DoNotOptimize(s.plate(0).body()->getCenterOfMassPosition());
+	return t;
+}
+
+// instrumented aero scene: wrappers time the plugin's two hooks
+struct Timers
+{
+	AeroPlugin* plugin = nullptr;
+	double preTick = 0, action = 0;
+};
+
+void timedPreTick(btDynamicsWorld* world, btScalar dt)
+{
+	Timers* t = static_cast<Timers*>(world->getWorldUserInfo());
+	const double a = cpuNow();
+	t->plugin->applyAerodynamics(dt);
+	t->preTick += cpuNow() - a;
+}
+
+class TimedAction : public btActionInterface
+{
+public:
+	explicit TimedAction(Timers& t) : m_t(t) {}
+	void updateAction(btCollisionWorld* world, btScalar dt) override
+	{
+		const double a = cpuNow();
+		m_t.plugin->updateAction(world, dt);
+		m_t.action += cpuNow() - a;
+	}
+	void debugDraw(btIDebugDraw*) override {}
+
+private:
+	Timers& m_t;
+};
+
+struct Breakdown
+{
+	double total = 0, preTick = 0, action = 0;
+};
+
+Breakdown instrumentedRun(int steps)
+{
+	Scene s(benchScene(true));
+	Timers timers;
+	timers.plugin = s.plugin();
+	TimedAction action(timers);
+	// replace the plugin's hooks by timing wrappers around the same public calls
+	// (aero_plugin.h: "if you own the pre-tick callback, call applyAerodynamics yourself")
+	s.world()->removeAction(s.plugin());
+	s.world()->setInternalTickCallback(&timedPreTick, &timers, true);
+	s.world()->addAction(&action);
+	for (int k = 0; k < 20; ++k) s.step();
+	timers.preTick = timers.action = 0;
+	const double t0 = cpuNow();
+	for (int k = 0; k < steps; ++k) s.step();
+	Breakdown b;
+	b.total = cpuNow() - t0;
+	b.preTick = timers.preTick;
+	b.action = timers.action;
+	s.world()->removeAction(&action);
+	s.world()->setInternalTickCallback(nullptr, nullptr, true);
+	s.world()->addAction(s.plugin());  // the scene's destructor uninstalls it
+	return b;
+}
+
+// the QS2 model and the wind alone on the benchmark's bodies (Google Benchmark)
+std::vector<AeroBody> benchBodies()
+{
+	const SceneDef def = makeBenchmarkScene(gPlates);
+	std::vector<AeroBody> bodies;
+	for (std::size_t i = 0; i < def.plates.size(); ++i)
+	{
+		const PlateDef& p = def.plates[i];
+		AeroBody b;
+		b.geometry = p.geometry;
+		b.state.x_WP = p.x_WP;
+		b.state.R_WP = btMatrix3x3(p.q_WP);
+		b.state.v_WP = btVector3(1.0, -2.0, 0);
+		b.state.w_WP = btVector3(0, 0, 3.0);
+		b.id = int(i);
+		bodies.push_back(b);
+	}
+	return bodies;
+}
+
+void BM_Qs2ComputeLoads(benchmark::State& state)
+{
+	const std::vector<AeroBody> bodies = benchBodies();
+	std::vector<AeroLoad> loads(bodies.size());
+	std::unique_ptr<ForceModel> model = makeForceModel("qs2");
+	UniformWind wind(btVector3(20, 0, 0));
+	AeroContext ctx;
+	ctx.dt = 1e-3;
+	ctx.wind = &wind;
+	for (auto _ : state)
+	{
+		model->computeLoads(ctx, bodies.data(), loads.data(), bodies.size());
+		benchmark::DoNotOptimize(loads.data());
+	}
+	state.SetItemsProcessed(state.iterations() * std::int64_t(bodies.size()));
+}
+
+void BM_UniformWindBatch(benchmark::State& state)
+{
+	const std::vector<AeroBody> bodies = benchBodies();
+	std::vector<btVector3> x(bodies.size()), u(bodies.size());
+	for (std::size_t i = 0; i < bodies.size(); ++i) x[i] = bodies[i].state.x_WP;
+	UniformWind wind(btVector3(20, 0, 0));
+	for (auto _ : state)
+	{
+		wind.velocity(0.0, x.data(), u.data(), x.size());
+		benchmark::DoNotOptimize(u.data());
+	}
+	state.SetItemsProcessed(state.iterations() * std::int64_t(x.size()));
+}
+
+void BM_StepBare(benchmark::State& state)
+{
+	Scene s(benchScene(false));
+	for (auto _ : state) s.step();
+	state.SetItemsProcessed(state.iterations() * std::int64_t(gPlates));
+}
+
+void BM_StepAeroQs2(benchmark::State& state)
+{
+	Scene s(benchScene(true));
+	for (auto _ : state) s.step();
+	state.SetItemsProcessed(state.iterations() * std::int64_t(gPlates));
+}
+
+long intArg(const char* name, const char* text, long lo, long hi)
+{
+	char* end = nullptr;
+	const long v = std::strtol(text, &end, 10);
+	if (!end || *end != '\0' || v < lo || v > hi)
+		throw InputError(std::string(name) + " = '" + text + "' is out of range: must be an integer in [" + std::to_string(lo) +
+		                 ", " + std::to_string(hi) + "]");
+	return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	try
+	{
+		// our options first; the rest goes to Google Benchmark
+		int threads = 1;
+		std::vector<char*> rest{argv[0]};
+		for (int i = 1; i < argc; ++i)
+		{
+			const std::string a = argv[i];
+			if ((a == "--plates" || a == "--steps" || a == "--reps" || a == "--threads") && i + 1 < argc)
+			{
+				const long v = intArg(a.c_str(), argv[++i], 1, a == "--threads" ? 256 : 100000);
+				(a == "--plates" ? gPlates : a == "--steps" ? gSteps : a == "--reps" ? gReps : threads) = int(v);
+			}
+			else
+				rest.push_back(argv[i]);
+		}
+#ifdef _OPENMP
+		omp_set_num_threads(threads);
+		threads = omp_get_max_threads();
+#else
+		threads = 1;
+#endif
+		int n = int(rest.size());
+		benchmark::Initialize(&n, rest.data());
+		benchmark::RegisterBenchmark("qs2_computeLoads/1000_bodies", BM_Qs2ComputeLoads)->Unit(benchmark::kMicrosecond);
+		benchmark::RegisterBenchmark("uniform_wind_batch/1000_points", BM_UniformWindBatch)->Unit(benchmark::kMicrosecond);
+		benchmark::RegisterBenchmark("step_bare_bullet/1000_plates", BM_StepBare)->Unit(benchmark::kMicrosecond)->Iterations(200);
+		benchmark::RegisterBenchmark("step_aero_qs2/1000_plates", BM_StepAeroQs2)->Unit(benchmark::kMicrosecond)->Iterations(200);
+		benchmark::RunSpecifiedBenchmarks();
+
+		std::printf("\nside-by-side: %d plates, %d timed steps per repetition, %d repetitions (bare and aero alternating), "
+		            "dt = 1 ms, OpenMP threads = %d\n",
+		            gPlates, gSteps, gReps, threads);
+		std::vector<double> bareCpu, aeroCpu, bareWall, aeroWall;
+		int bareCcd = 0, aeroCcd = 0;
+		for (int r = 0; r < gReps; ++r)
+		{
+			const Timing b = timeScene(false, gSteps), a = timeScene(true, gSteps);
+			bareCpu.push_back(b.cpu);
+			bareWall.push_back(b.wall);
+			aeroCpu.push_back(a.cpu);
+			aeroWall.push_back(a.wall);
+			bareCcd = b.ccd;
+			aeroCcd = a.ccd;
+		}
+		auto us = [](double t) { return 1e6 * t / gSteps; };
+		auto mn = [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); };
+		std::printf("per step               CPU median   CPU min   wall median   wall min   [us]\n");
+		std::printf("bare Bullet          %12.1f %9.1f %13.1f %10.1f\n", us(median(bareCpu)), us(mn(bareCpu)),
+		            us(median(bareWall)), us(mn(bareWall)));
+		std::printf("Bullet + QS2 aero    %12.1f %9.1f %13.1f %10.1f\n", us(median(aeroCpu)), us(mn(aeroCpu)),
+		            us(median(aeroWall)), us(mn(aeroWall)));
+		std::printf("ratios: CPU median %.3f, CPU min %.3f, wall median %.3f, wall min %.3f\n",
+		            median(aeroCpu) / median(bareCpu), mn(aeroCpu) / mn(bareCpu), median(aeroWall) / median(bareWall),
+		            mn(aeroWall) / mn(bareWall));
+
+		std::printf("plates above the CCD motion threshold at the end: bare %d, aero %d (of %d)\n", bareCcd, aeroCcd, gPlates);
+		const Breakdown b = instrumentedRun(gSteps);
+		std::printf("aero step breakdown (instrumented run, CPU per step): total %.1f us = Bullet %.1f us + "
+		            "applyAerodynamics %.1f us + updateAction (impact scan) %.1f us\n",
+		            us(b.total), us(b.total - b.preTick - b.action), us(b.preTick), us(b.action));
+		// the ratio of process CPU times (medians): the machine is shared, wall times are not ours alone
+		std::printf("aero_overhead_ratio=%.3f\n", median(aeroCpu) / median(bareCpu));
+		return 0;
+	}
+	catch (const std::exception& e)
+	{
+		std::fprintf(stderr, "bench_aero: %s\n", e.what());
+		return 2;
+	}
+}
