@@ -89,6 +89,18 @@ TEST(Cli, ParsesValuesAndDefaults)
 	EXPECT_TRUE(cl.has("mass"));
 }
 
+// negative numbers are values, not options: "--mass -1" reads -1 (and is then range-checked)
+TEST(Cli, NegativeValuesAreValues)
+{
+	CommandLine cl = demoLine();
+	const char* argv[] = {"demo", "--mass", "-1.5", "--every", "-2"};
+	ASSERT_TRUE(cl.parse(5, argv));
+	EXPECT_EQ(cl.number("mass", 1.0, Range::any()), -1.5);
+	EXPECT_EQ(cl.integer("every", 1, -10, 10), -2);
+	EXPECT_EQ(errorOf([&] { cl.number("mass", 1.0, Range::positive(), "kg"); }),
+	          "--mass = -1.5 kg is out of range: must be > 0 kg");
+}
+
 TEST(Cli, HelpReturnsFalseAndUsageListsOptions)
 {
 	CommandLine cl = demoLine();
