@@ -257,9 +257,15 @@ FlightResult runFlight(const FlightConfig& c)
 	}
 	res.steps = step;
 
-	// the final state, its load computed the same way the plugin would (one model call)
+	// the final state, its load computed the same way the plugin would (one model call). Only a
+	// memoryless model (quasi-steady, none) may be called an extra time; a stateful one (a coupled
+	// CFD model would advance its fluid) gets the last applied load instead.
 	FlightRow last = readState(plate.body(), plugin.time(), step);
-	{
+	const bool memoryless = dynamic_cast<QuasiSteadyModel*>(model.get()) || dynamic_cast<NoAeroModel*>(model.get());
+	if (!memoryless) {
+		last.F_W = plugin.lastLoad(id).F_W;
+		last.M_W = plugin.lastLoad(id).M_W;
+	} else {
 		AeroBody b;
 		b.geometry = c.geometry;
 		b.state.x_WP = last.x_WP;

@@ -52,7 +52,8 @@ void validateFlightConfig(const FlightConfig& c);
 btQuaternion initialOrientation(double alpha0_deg, double yaw_deg);
 
 // One trajectory row: the state at time t and the aerodynamic load computed from that state
-// (the load applied in the step that starts at t). World frame, centroid, SI.
+// (the load applied in the step that starts at t). World frame, centroid, SI. The final row has
+// no step after it: its load comes from one extra call of the (quasi-steady) model on that state.
 struct FlightRow {
 	double t = 0;            // [s]
 	btVector3 x_WP{0, 0, 0};   // [m]
