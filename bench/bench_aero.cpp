@@ -8,7 +8,8 @@
 // median(aero) / median(bare); min-based ratios printed too. A breakdown of the aero time is taken
 // from a third, instrumented scene: the plugin's pre-tick work (applyAerodynamics) and its
 // post-step impact scan (updateAction) are timed separately through wrappers, and the QS2 model
-// and the wind are timed alone with Google Benchmark.
+// and the wind are timed alone with Google Benchmark. For information, the side-by-side is
+// repeated with CCD off (the plates' default is on).
 //
 // Times are process CPU times (all threads; OpenMP spin-waits included) because the machine is
 // shared and its wall clock mostly measures the other processes; wall times are printed too.
@@ -71,10 +72,13 @@ double median(std::vector<double> v)
 	return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+bool gCcd = true;  // false: the no-CCD variant (printed for information, not the final ratio)
+
 SceneDef benchScene(bool aero)
 {
 	SceneDef def = makeBenchmarkScene(gPlates);
 	def.aero = aero;
+	for (PlateDef& p : def.plates) p.ccd = gCcd;
 	return def;
 }
 
@@ -296,6 +300,17 @@ int main(int argc, char** argv)
 		            mn(aeroWall) / mn(bareWall));
 
 		std::printf("plates above the CCD motion threshold at the end: bare %d, aero %d (of %d)\n", bareCcd, aeroCcd, gPlates);
+		// the same without CCD: Bullet's cheapest stepping of these bodies, the strictest baseline
+		std::vector<double> bareNoCcd, aeroNoCcd;
+		gCcd = false;
+		for (int r = 0; r < gReps; ++r)
+		{
+			bareNoCcd.push_back(timeScene(false, gSteps).cpu);
+			aeroNoCcd.push_back(timeScene(true, gSteps).cpu);
+		}
+		gCcd = true;
+		std::printf("without CCD (information only): bare %.1f us, aero %.1f us per step (CPU medians), ratio %.3f\n",
+		            us(median(bareNoCcd)), us(median(aeroNoCcd)), median(aeroNoCcd) / median(bareNoCcd));
 		const Breakdown b = instrumentedRun(gSteps);
 		std::printf("aero step breakdown (instrumented run, CPU per step): total %.1f us = Bullet %.1f us + "
 		            "applyAerodynamics %.1f us + updateAction (impact scan) %.1f us\n",
