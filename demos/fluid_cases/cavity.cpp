@@ -7,6 +7,7 @@
 #include "windborne/fluid/solver.h"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -14,6 +15,14 @@
 namespace {
 
 using namespace wb::fluid;
+
+// CPU time of the whole process (all threads), s
+double cpuSeconds()
+{
+	timespec ts;
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+	return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 // Ghia, Ghia & Shin, J. Comput. Phys. 48, 387-411 (1982), Tables I and II, as transcribed in
 // fluid-benchmarks.md C.2 (interior points only; the wall values are trivially 0 and 1).
@@ -62,6 +71,7 @@ WB_FLUID_CASE(runCavity, "cavity",
 	const Grid& g = s.grid();
 
 	std::vector<double> prevU, prevV;
+	double cpu = 0.0;
 	double wall = 0.0, residual = -1.0;
 	long steps = 0;
 	const long check = 50;
@@ -74,9 +84,11 @@ WB_FLUID_CASE(runCavity, "cavity",
 			prevV = s.v().raw();
 		}
 		const auto t0 = std::chrono::steady_clock::now();
+		const double c0 = cpuSeconds();
 		const double tBefore = s.time();
 		s.step(opts.dt);
 		wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+		cpu += cpuSeconds() - c0;
 		++steps;
 		if (opts.steps < 0 && steps % check == 0)
 		{
@@ -122,6 +134,9 @@ WB_FLUID_CASE(runCavity, "cavity",
 	result.set("cells", double(g.cells()));
 	result.set("steps", double(steps));
 	result.set("wall_seconds", wall);
+	// CPU seconds of the stepping (all threads): on a shared machine wall time includes waiting
+	result.set("cpu_seconds", cpu);
+	result.set("cpu_ns_per_cell_step", 1e9 * cpu / (double(g.cells()) * double(std::max(steps, 1L))));
 	result.set("t_end", s.time());
 	result.setBool("steady", steady);
 	result.set("steady_residual", residual);

@@ -10,6 +10,7 @@
 #include "windborne/fluid/solver.h"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -17,6 +18,14 @@
 namespace {
 
 using namespace wb::fluid;
+
+// CPU time of the whole process (all threads), s
+double cpuSeconds()
+{
+	timespec ts;
+	clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+	return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 const double kPi = 3.14159265358979323846;
 
 SolverDef tgvDef(int dim, int n, double re, int threads)
@@ -72,6 +81,7 @@ WB_FLUID_CASE(runTaylorGreen, "taylor-green",
 	std::vector<std::vector<double>> hist;
 	auto sample = [&]() { hist.push_back({s.time(), s.kineticEnergy(), s.dissipation()}); };
 	sample();
+	double cpu = 0.0;
 	double wall = 0.0;
 	long steps = 0;
 	const long maxSteps = opts.steps >= 0 ? opts.steps : -1;
@@ -86,8 +96,10 @@ WB_FLUID_CASE(runTaylorGreen, "taylor-green",
 			dt = dt > 0.0 ? std::min(dt, left) : dt;
 		}
 		const auto t0 = std::chrono::steady_clock::now();
+		const double c0 = cpuSeconds();
 		s.step(dt);
 		wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+		cpu += cpuSeconds() - c0;
 		++steps;
 		if (dim == 3 && steps % sampleEvery == 0)
 			sample();
@@ -98,6 +110,9 @@ WB_FLUID_CASE(runTaylorGreen, "taylor-green",
 	result.set("cells", double(g.cells()));
 	result.set("steps", double(steps));
 	result.set("wall_seconds", wall);
+	// CPU seconds of the stepping (all threads): on a shared machine wall time includes waiting
+	result.set("cpu_seconds", cpu);
+	result.set("cpu_ns_per_cell_step", 1e9 * cpu / (double(g.cells()) * double(std::max(steps, 1L))));
 	result.set("t_end", s.time());
 	result.set("max_divergence_h", s.maxDivergence() * g.dx);
 	if (dim == 2)

@@ -80,8 +80,21 @@ Poisson::Poisson(int dim, const int n[3], const double h[3], const bool periodic
 	}
 	fftw_plan_with_nthreads(threads);
 	const unsigned flags = measure ? FFTW_MEASURE : FFTW_ESTIMATE;
-	m_fwd = fftw_plan_r2r(dim, dims, m_buf, m_buf, kf, flags);
-	m_bwd = fftw_plan_r2r(dim, dims, m_buf, m_buf, kb, flags);
+	m_allPeriodic = periodic[0] && periodic[1] && (dim == 2 || periodic[2]);
+	if (m_allPeriodic)
+	{
+		// a real-to-complex DFT; the last (x) dimension holds nx/2 + 1 frequencies
+		const std::size_t nc = m_size / std::size_t(n[0]) * std::size_t(n[0] / 2 + 1);
+		m_cbuf = fftw_malloc(sizeof(fftw_complex) * nc);
+		m_fwd = fftw_plan_dft_r2c(dim, dims, m_buf, static_cast<fftw_complex*>(m_cbuf), flags);
+		m_bwd = fftw_plan_dft_c2r(dim, dims, static_cast<fftw_complex*>(m_cbuf), m_buf, flags);
+		m_norm = double(m_size);
+	}
+	else
+	{
+		m_fwd = fftw_plan_r2r(dim, dims, m_buf, m_buf, kf, flags);
+		m_bwd = fftw_plan_r2r(dim, dims, m_buf, m_buf, kb, flags);
+	}
 	if (!m_fwd || !m_bwd)
 		throw SolverError("FFTW could not plan the Poisson transforms");
 	for (std::size_t q = 0; q < m_size; ++q)
@@ -97,6 +110,8 @@ Poisson::~Poisson()
 		fftw_destroy_plan(static_cast<fftw_plan>(m_bwd));
 	if (m_buf)
 		fftw_free(m_buf);
+	if (m_cbuf)
+		fftw_free(m_cbuf);
 }
 
 void Poisson::solve()
@@ -107,6 +122,29 @@ void Poisson::solve()
 	const double* ly = m_lam[1].data();
 	const double* lz = m_lam[2].data();
 	const double inv = 1.0 / m_norm;
+	if (m_allPeriodic)
+	{
+		// complex layout (nz, ny, nx/2 + 1); frequency of index j along y/z is min(j, n - j), the
+		// same map as the eigenvalue tables
+		const int ncx = nx / 2 + 1;
+		fftw_complex* c = static_cast<fftw_complex*>(m_cbuf);
+#pragma omp parallel for collapse(2) schedule(static) if (m_parallel)
+		for (int k = 0; k < nz; ++k)
+			for (int j = 0; j < ny; ++j)
+			{
+				fftw_complex* row = c + (std::size_t(k) * ny + j) * ncx;
+				const double lyz = ly[j] + lz[k];
+				for (int i = 0; i < ncx; ++i)
+				{
+					const double lam = lx[i] + lyz;
+					const double f = lam != 0.0 ? inv / lam : 0.0;
+					row[i][0] *= f;
+					row[i][1] *= f;
+				}
+			}
+		fftw_execute(static_cast<fftw_plan>(m_bwd));
+		return;
+	}
 	double* b = m_buf;
 	// divide by the eigenvalue; the zero mode (constant) is set to 0
 #pragma omp parallel for collapse(2) schedule(static) if (m_parallel)

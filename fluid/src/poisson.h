@@ -33,6 +33,8 @@ private:
 	int m_n[3];
 	std::size_t m_size;
 	double* m_buf = nullptr;
+	void* m_cbuf = nullptr;  // complex spectrum (all-periodic case: r2c/c2r, faster than R2HC)
+	bool m_allPeriodic = false;
 	void* m_fwd = nullptr;
 	void* m_bwd = nullptr;
 	std::vector<double> m_lam[3];  // eigenvalues per axis (1/m^2)

@@ -50,8 +50,6 @@ Solver::Solver(const SolverDef& def) : m_def(def), m_grid(def.grid), m_impl(std:
 		bad("checkpoint_path is empty: required when checkpoint_every = " + std::to_string(def.checkpoint_every) + " > 0");
 	if (!(def.blowup_velocity >= 0.0))
 		bad("blowup_velocity = " + num(def.blowup_velocity) + " m/s is out of range: must be >= 0 (0 = automatic)");
-	if (def.advection == Advection::Quick)
-		bad("advection = Quick is not available in this build: use Advection::Central");
 
 	// boundary conditions
 	const int naxes = g.dim;

@@ -32,10 +32,29 @@ struct KernelArgs
 	double dVx, dVy, dVz;
 	std::ptrdiff_t origin;  // flat index of (0, 0, 0)
 	bool par;               // run the cell loops in parallel
+	bool quick;             // bounded QUICK advection
 };
 
+// Face value of the advected quantity between c0 and p1 (m1, p2 the next cells out), advecting
+// velocity a. Central: the midpoint. Quick: QUICK (Leonard 1979) from the upwind side, bounded
+// by the two neighbours (a median limiter: no new extrema).
+template <bool Quick>
+inline double face(double a, double m1, double c0, double p1, double p2)
+{
+	if (!Quick)
+		return 0.5 * (c0 + p1);
+	double q, lo, hi;
+	if (a >= 0.0)
+		q = 0.75 * c0 + 0.375 * p1 - 0.125 * m1;
+	else
+		q = 0.75 * p1 + 0.375 * c0 - 0.125 * p2;
+	lo = c0 < p1 ? c0 : p1;
+	hi = c0 < p1 ? p1 : c0;
+	return q < lo ? lo : (q > hi ? hi : q);
+}
+
 // R = -div(u u) + viscous; S = u + dt (gamma R + rho Q) + adt (-grad p + f) - dV
-template <bool First, bool VarNu, bool Force, bool ThreeD>
+template <bool First, bool VarNu, bool Force, bool ThreeD, bool Quick>
 void predictor(const KernelArgs& A)
 {
 	const std::ptrdiff_t sy = A.sy, sz = ThreeD ? A.sz : 0;
@@ -63,13 +82,17 @@ void predictor(const KernelArgs& A)
 				{
 					const double uE = 0.5 * (U[i] + U[i + 1]), uW = 0.5 * (U[i - 1] + U[i]);
 					const double vN = 0.5 * (V[i + sy] + V[i + sy - 1]), vS = 0.5 * (V[i] + V[i - 1]);
-					const double uN = 0.5 * (U[i] + U[i + sy]), uS = 0.5 * (U[i - sy] + U[i]);
-					double adv = (uE * uE - uW * uW) * idx + (vN * uN - vS * uS) * idy;
+					const double uN = face<Quick>(vN, U[i - sy], U[i], U[i + sy], U[i + 2 * sy]);
+					const double uS = face<Quick>(vS, U[i - 2 * sy], U[i - sy], U[i], U[i + sy]);
+					const double fE = Quick ? face<Quick>(uE, U[i - 1], U[i], U[i + 1], U[i + 2]) : uE;
+					const double fW = Quick ? face<Quick>(uW, U[i - 2], U[i - 1], U[i], U[i + 1]) : uW;
+					double adv = (uE * fE - uW * fW) * idx + (vN * uN - vS * uS) * idy;
 					double visc;
 					if (ThreeD)
 					{
 						const double wT = 0.5 * (W[i + sz] + W[i + sz - 1]), wB = 0.5 * (W[i] + W[i - 1]);
-						const double uT = 0.5 * (U[i] + U[i + sz]), uB = 0.5 * (U[i - sz] + U[i]);
+						const double uT = face<Quick>(wT, U[i - sz], U[i], U[i + sz], U[i + 2 * sz]);
+						const double uB = face<Quick>(wB, U[i - 2 * sz], U[i - sz], U[i], U[i + sz]);
 						adv += (wT * uT - wB * uB) * idz;
 					}
 					if (!VarNu)
@@ -114,14 +137,18 @@ void predictor(const KernelArgs& A)
 				for (int i = 0; i < nx; ++i)
 				{
 					const double uE = 0.5 * (U[i + 1] + U[i + 1 - sy]), uW = 0.5 * (U[i] + U[i - sy]);
-					const double vE = 0.5 * (V[i] + V[i + 1]), vW = 0.5 * (V[i - 1] + V[i]);
+					const double vE = face<Quick>(uE, V[i - 1], V[i], V[i + 1], V[i + 2]);
+					const double vW = face<Quick>(uW, V[i - 2], V[i - 1], V[i], V[i + 1]);
 					const double vN = 0.5 * (V[i] + V[i + sy]), vS = 0.5 * (V[i - sy] + V[i]);
-					double adv = (uE * vE - uW * vW) * idx + (vN * vN - vS * vS) * idy;
+					const double fN = Quick ? face<Quick>(vN, V[i - sy], V[i], V[i + sy], V[i + 2 * sy]) : vN;
+					const double fS = Quick ? face<Quick>(vS, V[i - 2 * sy], V[i - sy], V[i], V[i + sy]) : vS;
+					double adv = (uE * vE - uW * vW) * idx + (vN * fN - vS * fS) * idy;
 					double visc;
 					if (ThreeD)
 					{
 						const double wT = 0.5 * (W[i + sz] + W[i + sz - sy]), wB = 0.5 * (W[i] + W[i - sy]);
-						const double vT = 0.5 * (V[i] + V[i + sz]), vB = 0.5 * (V[i - sz] + V[i]);
+						const double vT = face<Quick>(wT, V[i - sz], V[i], V[i + sz], V[i + 2 * sz]);
+						const double vB = face<Quick>(wB, V[i - 2 * sz], V[i - sz], V[i], V[i + sz]);
 						adv += (wT * vT - wB * vB) * idz;
 					}
 					if (!VarNu)
@@ -166,11 +193,15 @@ void predictor(const KernelArgs& A)
 				for (int i = 0; i < nx; ++i)
 				{
 					const double uE = 0.5 * (U[i + 1] + U[i + 1 - sz]), uW = 0.5 * (U[i] + U[i - sz]);
-					const double wE = 0.5 * (W[i] + W[i + 1]), wW = 0.5 * (W[i - 1] + W[i]);
+					const double wE = face<Quick>(uE, W[i - 1], W[i], W[i + 1], W[i + 2]);
+					const double wW = face<Quick>(uW, W[i - 2], W[i - 1], W[i], W[i + 1]);
 					const double vN = 0.5 * (V[i + sy] + V[i + sy - sz]), vS = 0.5 * (V[i] + V[i - sz]);
-					const double wN = 0.5 * (W[i] + W[i + sy]), wS = 0.5 * (W[i - sy] + W[i]);
+					const double wN = face<Quick>(vN, W[i - sy], W[i], W[i + sy], W[i + 2 * sy]);
+					const double wS = face<Quick>(vS, W[i - 2 * sy], W[i - sy], W[i], W[i + sy]);
 					const double wT = 0.5 * (W[i] + W[i + sz]), wB = 0.5 * (W[i - sz] + W[i]);
-					const double adv = (uE * wE - uW * wW) * idx + (vN * wN - vS * wS) * idy + (wT * wT - wB * wB) * idz;
+					const double fT = Quick ? face<Quick>(wT, W[i - sz], W[i], W[i + sz], W[i + 2 * sz]) : wT;
+					const double fB = Quick ? face<Quick>(wB, W[i - 2 * sz], W[i - sz], W[i], W[i + sz]) : wB;
+					const double adv = (uE * wE - uW * wW) * idx + (vN * wN - vS * wS) * idy + (wT * fT - wB * fB) * idz;
 					double visc;
 					if (!VarNu)
 						visc = nu * ((W[i + 1] - 2.0 * W[i] + W[i - 1]) * idx2 + (W[i + sy] - 2.0 * W[i] + W[i - sy]) * idy2
@@ -204,9 +235,9 @@ template <bool First, bool VarNu, bool Force>
 void predictorDim(const KernelArgs& A)
 {
 	if (A.dim == 3)
-		predictor<First, VarNu, Force, true>(A);
+		A.quick ? predictor<First, VarNu, Force, true, true>(A) : predictor<First, VarNu, Force, true, false>(A);
 	else
-		predictor<First, VarNu, Force, false>(A);
+		A.quick ? predictor<First, VarNu, Force, false, true>(A) : predictor<First, VarNu, Force, false, false>(A);
 }
 
 template <bool First, bool VarNu>
@@ -354,6 +385,7 @@ void Solver::runStage(int k, double t0, double dt)
 	A.idx = 1.0 / g.dx; A.idy = 1.0 / g.dy; A.idz = 1.0 / g.dz; A.nu = m_def.nu;
 	A.dt = dt; A.gamma = kGamma[k]; A.rho = kRho[k]; A.adt = si.alpha_dt;
 	A.par = I.parallel;
+	A.quick = m_def.advection == Advection::Quick;
 	A.dVx = dV.x; A.dVy = dV.y; A.dVz = g.dim == 3 ? dV.z : 0.0;
 	runPredictor(A, k == 0, varNu, force);
 	// u* becomes the velocity; this stage's R becomes the previous R of the next stage

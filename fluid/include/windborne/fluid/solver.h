@@ -76,7 +76,9 @@ struct BoundaryDef
 enum class Advection : int
 {
 	Central,  // 2nd-order energy-conserving divergence form (default)
-	Quick,    // 3rd-order upwind-biased QUICK face interpolation, bounded by a median limiter
+	Quick,    // upwind-biased QUICK face values of the advected component (advecting velocity
+	          // central), clipped to the range of the two neighbours: bounded and dissipative, an
+	          // implicit-LES option for high Re on coarse grids
 };
 
 // Prescribed motion of the frame (the box) in world: velocity V(t) and acceleration dV/dt.
