@@ -46,7 +46,7 @@ struct AeroContext {
 	double t = 0;                // time at the start of the substep [s]
 	double dt = 0;               // substep length [s]
 	double air_density = 1.225;  // rho [kg/m^3]
-	const WindField* wind = nullptr;
+	const WindField* wind = nullptr;  // nullptr: still air (u_air_W = 0)
 };
 
 class ForceModel {
@@ -63,7 +63,8 @@ public:
 };
 
 // Base for quasi-steady models: samples the wind at all centroids in one batched call, then
-// evaluates load() per body (OpenMP-parallel for large batches).
+// evaluates load() per body (OpenMP-parallel for n >= 64). load() must be thread-safe (const,
+// no shared scratch). Models: Qs1Model, Qs2Model (qs1_model.h, qs2_model.h), Qs3dModel.
 class QuasiSteadyModel : public ForceModel {
 public:
 	void computeLoads(const AeroContext& ctx, const AeroBody* bodies, AeroLoad* loads,
