@@ -192,6 +192,8 @@ int AeroPlugin::addBody(btRigidBody* body, const PlateGeometry& geometry, ForceM
 	body->forceActivationState(DISABLE_DEACTIVATION);
 
 	m_entries.push_back(e);
+	m_byBody[body] = e;
+	++m_pendingImpacts;
 	return int(m_entries.size()) - 1;
 }
 
@@ -210,6 +212,8 @@ void AeroPlugin::removeBody(btRigidBody* body)
 		body->setLinearFactor(e->savedLinearFactor);
 		body->setAngularFactor(e->savedAngularFactor);
 		body->forceActivationState(e->savedActivation);
+		m_byBody.erase(body);
+		if (!e->impact.happened) --m_pendingImpacts;
 		delete e;
 		m_entries.erase(m_entries.begin() + std::ptrdiff_t(i));
 		return;
@@ -368,6 +372,7 @@ void AeroPlugin::updateAction(btCollisionWorld* world, btScalar dt)
 	// first contact per body: a manifold point closer than contact_distance, or one at which the
 	// contact solver pushed in this substep (a speculative point, e.g. a CCD predictive contact
 	// that stopped the body at the surface before it could touch)
+	if (m_pendingImpacts == 0) return;
 	btDispatcher* dispatcher = world->getDispatcher();
 	const int nm = dispatcher->getNumManifolds();
 	for (int k = 0; k < nm; ++k)
@@ -390,9 +395,10 @@ void AeroPlugin::updateAction(btCollisionWorld* world, btScalar dt)
 		{
 			const btCollisionObject* self = side == 0 ? a : o;
 			const btCollisionObject* other = side == 0 ? o : a;
-			for (Entry* e : m_entries)
+			auto it = m_byBody.find(self);
+			if (it != m_byBody.end() && !it->second->impact.happened)
 			{
-				if (e->body != self || e->impact.happened) continue;
+				Entry* e = it->second;
 				const btRigidBody* b = e->body;
 				const BodyState s = e->haveStart
 				                        ? e->start
@@ -411,6 +417,7 @@ void AeroPlugin::updateAction(btCollisionWorld* world, btScalar dt)
 				r.kinetic_energy = 0.5 * m * s.v_WP.length2() + 0.5 * w_P.dot(I * w_P);
 				r.momentum = m * r.speed;
 				r.other = other;
+				--m_pendingImpacts;
 			}
 		}
 	}

@@ -30,6 +30,7 @@
 #ifndef WINDBORNE_AERO_PLUGIN_H
 #define WINDBORNE_AERO_PLUGIN_H
 
+#include <unordered_map>
 #include <vector>
 
 #include <BulletDynamics/Dynamics/btActionInterface.h>
@@ -116,6 +117,8 @@ private:
 	AeroPluginDef m_def;
 	btDiscreteDynamicsWorld* m_world = nullptr;
 	std::vector<Entry*> m_entries;
+	std::unordered_map<const btCollisionObject*, Entry*> m_byBody;  // impact scan lookup
+	int m_pendingImpacts = 0;                                        // bodies without an impact yet
 	double m_time = 0;
 	double m_substepStart = 0;  // time at the start of the current substep [s]
 	int m_nextId = 0;
