@@ -265,6 +265,14 @@ RotatingValues RotatingCoefficients::at(double omegaStar) const
 		r.cm_rms = std::sqrt(r.cm_mean * r.cm_mean + 0.0625 * 0.0625);
 		return r;
 	}
+	// a NaN rate stays NaN (never a silent end value)
+	if (std::isnan(w))
+	{
+		const double nan = std::numeric_limits<double>::quiet_NaN();
+		RotatingValues r;
+		r.cd_mean = r.cl_mean = r.cm_mean = r.cd_rms = r.cl_rms = r.cm_rms = nan;
+		return r;
+	}
 	// linear interpolation, constant beyond the ends
 	if (!(w > m_rows.front().omega_star)) return m_rows.front().v;
 	if (w >= m_rows.back().omega_star) return m_rows.back().v;

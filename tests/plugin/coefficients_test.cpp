@@ -324,6 +324,13 @@ TEST(RotatingCoefficients, MeansAndSinusoidMatchFullValues)
 			EXPECT_NEAR(s.cl_amp, RotatingCoefficients::amplitude(f.cl_rms, f.cl_mean), 1e-14);
 			EXPECT_NEAR(s.cm_amp, RotatingCoefficients::amplitude(f.cm_rms, f.cm_mean), 1e-14);
 		}
+	// a NaN rate propagates (no silent end value), table or ESTIMATE
+	for (const RotatingCoefficients& c : {RotatingCoefficients(), RotatingCoefficients::fromRows({a, b}, "rows")})
+	{
+		EXPECT_TRUE(std::isnan(c.at(NAN).cd_mean));
+		EXPECT_TRUE(std::isnan(c.meansAt(NAN).cm_mean));
+		EXPECT_TRUE(std::isnan(c.sinusoidAt(NAN).cl_mean));
+	}
 }
 
 }  // namespace

@@ -224,6 +224,36 @@ TEST(Qs3dModel, NoRotatingLoadForSpinAboutWindOrNormal)
 	EXPECT_GT((lit.load(g, s, btVector3(20, 0, 0), kRho).M_W - rest.M_W).length(), 1.0);
 }
 
+// same dimensionless state (orientation, relative-wind direction, omega L / V): same
+// coefficients when U and L scale
+TEST(Qs3dModel, DimensionalInvariance)
+{
+	Qs3dModel m;
+	std::mt19937 rng(5);
+	for (int k = 0; k < 20; ++k)
+	{
+		BodyState s1;
+		s1.R_WP = randomRotation(rng);
+		s1.v_WP = randomVector(rng, 5);
+		s1.w_WP = randomVector(rng, 10);
+		const btVector3 u1 = btVector3(20, 0, 0) + randomVector(rng, 3);
+		PlateGeometry g1, g2;
+		g1.length = 0.8;
+		g1.width = 1.1;
+		const double sL = 3.5, sU = 0.4;
+		g2.length = sL * g1.length;
+		g2.width = sL * g1.width;
+		BodyState s2 = s1;
+		s2.v_WP = sU * s1.v_WP;
+		s2.w_WP = (sU / sL) * s1.w_WP;
+		const AeroLoad a = m.load(g1, s1, u1, kRho), b = m.load(g2, s2, sU * u1, kRho);
+		const double q1 = 0.5 * kRho * (u1 - s1.v_WP).length2() * g1.area();
+		const double q2 = 0.5 * kRho * (sU * u1 - s2.v_WP).length2() * g2.area();
+		EXPECT_NEAR((a.F_W / q1 - b.F_W / q2).length(), 0.0, 1e-13) << k;
+		EXPECT_NEAR((a.M_W / (q1 * g1.length) - b.M_W / (q2 * g2.length)).length(), 0.0, 1e-13) << k;
+	}
+}
+
 // the centre of pressure uses the planform chord along u_up: wind in the plane of the span
 TEST(Qs3dModel, ChordAlongUpwindDirection)
 {
