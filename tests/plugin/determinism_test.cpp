@@ -1,7 +1,8 @@
 // Determinism of the plugin path: a fixed 6DOF scene hashed after 3 s (after Box2D v3's
-// determinism test). The constant is specific to this build setup (Debian 12 GCC, Bullet 3.24
-// float64, Release); any change to Bullet, the compiler flags, the plugin or the QS3D model
-// changes it and the constant must then be re-recorded deliberately.
+// determinism test). The constant is specific to this build setup (Debian 12 GCC 12, Bullet
+// 3.24 float64, x86-64 without FMA; the same in Release and Debug); any change to Bullet, the
+// compiler flags, the plugin or the QS3D model changes it (the 3 s tumbling scene with contacts
+// amplifies round-off), and the constant must then be re-recorded deliberately.
 #include <gtest/gtest.h>
 
 #include <cinttypes>
