@@ -4,6 +4,13 @@
 
 #include <cmath>
 
+#include <BulletCollision/BroadphaseCollision/btDbvtBroadphase.h>
+#include <BulletCollision/CollisionDispatch/btCollisionDispatcher.h>
+#include <BulletCollision/CollisionDispatch/btDefaultCollisionConfiguration.h>
+#include <BulletCollision/CollisionShapes/btBoxShape.h>
+#include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
+#include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
+
 #include "debug_draw_renderer.h"
 #include "windborne/errors.h"
 
@@ -167,6 +174,40 @@ TEST(DebugDrawRenderer, BadCamerasAreRejected)
 	cam = CameraDef();
 	cam.eye.setX(std::nan(""));
 	EXPECT_THROW(DebugDrawRenderer(c, cam), wb::InputError);
+}
+
+}  // namespace
+
+namespace {
+
+TEST(DebugDrawRenderer, BulletWorldDebugDrawGoesThroughTheRenderer)
+{
+	// a world with one static box drawn by Bullet itself (btCollisionWorld::debugDrawWorld ->
+	// debugDrawObject -> drawBox -> drawLine): 12 wireframe edges, plus 12 AABB edges in Aabb mode
+	btDefaultCollisionConfiguration config;
+	btCollisionDispatcher dispatcher(&config);
+	btDbvtBroadphase broadphase;
+	btSequentialImpulseConstraintSolver solver;
+	btDiscreteDynamicsWorld world(&dispatcher, &broadphase, &solver, &config);
+	btBoxShape shape(btVector3(2, 2, 2));
+	btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, &shape);
+	btRigidBody box(info);
+	world.addRigidBody(&box);
+
+	wb::Canvas c(100, 100);
+	wb::CameraDef cam = lookDownMinusZ();
+	cam.orthographic = true;
+	cam.ortho_height = 20;
+	wb::DebugDrawRenderer r(c, cam);
+	world.setDebugDrawer(&r);
+	r.setDebugMode(btIDebugDraw::DBG_DrawWireframe);
+	world.debugDrawWorld();
+	EXPECT_EQ(r.linesDrawn(), 12u);
+	EXPECT_NE(c.get(40, 40), kWhite);  // the corner (-2, 2) at 5 px per metre
+	r.setDebugMode(btIDebugDraw::DBG_DrawWireframe | btIDebugDraw::DBG_DrawAabb);
+	world.debugDrawWorld();
+	EXPECT_EQ(r.linesDrawn(), 12u + 24u);
+	world.removeRigidBody(&box);
 }
 
 }  // namespace
