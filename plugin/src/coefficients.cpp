@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "windborne/errors.h"
+#include "static_load3d.h"
 
 namespace wb {
 namespace {
@@ -146,26 +147,13 @@ StaticPlateLoad staticPlateLoad(const btVector3& Wv_W, const btMatrix3x3& R_WP, 
 	StaticPlateLoad out;
 	const double V = Wv_W.length();
 	if (V < kMinRelativeSpeed) return out;  // no direction: zero load (NaN passes through)
-	const btVector3 n = R_WP.getColumn(1);
-	const double Wn = Wv_W.dot(n);
-	const btVector3 inPlane = Wv_W - Wn * n;
-	const double ip = inPlane.length();
-	out.sinA = std::fabs(Wn) / V;
-	out.cosA = ip / V;
-	const double q = 0.5 * rho * V * V;
-	// section 3 vector form: F_N = q A C_N sgn(Wv.n) n
-	const double cn = normalForceCoefficientAbsSin(out.sinA, cn90);
-	out.F_W = (q * g.area() * cn * sgn(Wn)) * n;
-	// no in-plane part (wind along the normal, to rounding): r_cp = 0
-	if (ip > kBroadsideCos * V)
-	{
-		// centre of pressure e u_up toward the upwind edge; chord of the planform along u_up
-		const btVector3 u_up = inPlane * (-1.0 / ip);
-		const double chord = planformChord(g, u_up.dot(R_WP.getColumn(0)), u_up.dot(R_WP.getColumn(2)));
-		const double e = chord * centreOfPressureRatioAbs(out.sinA, out.cosA);
-		out.r_cp_W = e * u_up;
-		out.M_W = out.r_cp_W.cross(out.F_W);
-	}
+	detail::StaticLoad3d st;
+	detail::staticLoad3d(Wv_W, V, R_WP, g, 0.5 * rho * V * V * g.area(), cn90, st);
+	out.F_W = st.F_W;
+	out.M_W = st.M_W;
+	out.r_cp_W = st.r_cp_W;
+	out.sinA = st.sinA;
+	out.cosA = st.cosA;
 	return out;
 }
 
