@@ -49,6 +49,7 @@ std::unique_ptr<ForceModel> makeForceModel(const std::string& name, const ForceM
 	{
 		QsParams p;
 		p.cn90 = opt.cn90;
+		p.qs3d_spin_axis = opt.qs3d_spin_axis;
 		if (!opt.coefficient_file.empty()) p.rotating = RotatingCoefficients::fromCsv(opt.coefficient_file);
 		return p;
 	};

@@ -52,6 +52,24 @@ TEST(ForceModelRegistry, PassesOptions)
 	}
 }
 
+// the spin-axis option reaches QS3D: a plate spinning about its normal in an oblique wind is
+// loaded only with the literal section-5 projection
+TEST(ForceModelRegistry, PassesQs3dSpinAxis)
+{
+	AeroBody b;
+	b.state = test::planarState(0.5);
+	b.state.w_WP = 6.0 * b.state.R_WP.getColumn(1);
+	UniformWind wind(btVector3(20, 0, 0));
+	AeroContext ctx;
+	ctx.wind = &wind;
+	ForceModelOptions o;
+	AeroLoad spanwise, literal;
+	makeForceModel("qs3d", o)->computeLoads(ctx, &b, &spanwise, 1);
+	o.qs3d_spin_axis = Qs3dSpinAxis::WindNormal;
+	makeForceModel("qs3d", o)->computeLoads(ctx, &b, &literal, 1);
+	EXPECT_GT((literal.M_W - spanwise.M_W).length(), 1.0);
+}
+
 // the batched call gives the same loads as load() per body, with the wind sampled at each centroid,
 // below and above the OpenMP threshold
 TEST(QuasiSteadyModel, BatchedLoadsMatchSingleBodyLoads)

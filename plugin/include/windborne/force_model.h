@@ -16,6 +16,7 @@
 #include <LinearMath/btVector3.h>
 
 #include "windborne/plate.h"
+#include "windborne/qs_params.h"
 #include "windborne/wind_field.h"
 
 namespace wb {
@@ -87,6 +88,8 @@ public:
 struct ForceModelOptions {
 	double cn90 = 1.17;              // broadside normal-force coefficient C_N90 [-]
 	std::string coefficient_file;    // rotating-plate table (qs-models.md section 4); empty: ESTIMATE defaults
+	// QS3D only: which spin drives the rotating-plate terms (docs/models/qs3d.md)
+	Qs3dSpinAxis qs3d_spin_axis = Qs3dSpinAxis::Spanwise;
 };
 
 // Names the registry knows, in a stable order: none, qs1, qs2, qs3d.
