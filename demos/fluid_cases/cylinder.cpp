@@ -159,7 +159,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 	writeCsv(opts.path("forces.csv"), {"t", "cd", "cl", "slip_over_U"}, rows);
 	ic::plotHistory(opts.path("cylinder_forces.png"),
 	                confined ? "cylinder, Schaefer-Turek 2D-2" : "cylinder Re " + std::to_string(int(re)), t,
-	                {cd, cl}, {"C_D", "C_L"}, confined ? "t (s)" : "t U / D");
+	                {cd, cl}, {"C_D", "C_L"}, confined ? "t (s)" : "t U / D", 0.25 * solver.time());
 
 	result.set("cells", double(solver.grid().cells()));
 	result.set("steps", double(steps));

@@ -190,7 +190,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		char title[96];
 		std::snprintf(title, sizeof title, "forced rotation, omega* = %.3g", r.omegaStar);
 		ic::plotHistory(opts.path("forced_rotation_forces.png"), title, r.t, {r.cd, r.cl, r.cm},
-		                {"C_D", "C_L", "C_M"});
+		                {"C_D", "C_L", "C_M"}, "t U / L", r.t.empty() ? 0.0 : 0.25 * r.t.back());
 		result.set("cells", double(r.cells));
 		result.set("steps", double(r.steps));
 		result.set("wall_seconds", r.wall);

@@ -88,13 +88,27 @@ private:
 	std::chrono::steady_clock::time_point m_t0;
 };
 
-// a time-history plot of several coefficient series into DIR/name.png
+// a time-history plot of several coefficient series into a PNG file
 inline void plotHistory(const std::string& path, const std::string& title, const std::vector<double>& t,
                         const std::vector<std::vector<double>>& ys, const std::vector<std::string>& labels,
-                        const std::string& xLabel = "t U / L")
+                        const std::string& xLabel = "t U / L", double yRangeFrom = -1e300)
 {
 	wb::Canvas canvas(900, 500);
 	wb::Plot plot;
+	// y limits from the samples at x >= yRangeFrom (keeps start-up spikes from flattening the plot)
+	double lo = 1e300, hi = -1e300;
+	for (const auto& y : ys)
+		for (std::size_t i = 0; i < y.size() && i < t.size(); ++i)
+			if (t[i] >= yRangeFrom && std::isfinite(y[i]))
+			{
+				lo = std::min(lo, y[i]);
+				hi = std::max(hi, y[i]);
+			}
+	if (hi > lo)
+	{
+		plot.yMin = lo - 0.1 * (hi - lo);
+		plot.yMax = hi + 0.1 * (hi - lo);
+	}
 	plot.title = title;
 	plot.xLabel = xLabel;
 	plot.yLabel = "coefficient";

@@ -104,7 +104,7 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 		rows.push_back({t[i], cd[i], cl[i], cs[i]});
 	writeCsv(opts.path("forces.csv"), {"t", "cd", "cl", "cs"}, rows);
 	ic::plotHistory(opts.path("plate_forces.png"), dim == 3 ? "square plate normal to the flow" : "2D strip normal to the flow",
-	                t, {cd, cl}, {"C_D", "C_L"});
+	                t, {cd, cl}, {"C_D", "C_L"}, "t U / L", 0.25 * solver.time());
 	result.set("cells", double(solver.grid().cells()));
 	result.set("steps", double(steps));
 	result.set("wall_seconds", wall);
