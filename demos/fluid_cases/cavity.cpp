@@ -51,7 +51,7 @@ const double kGhiaV[3][15] = {
 
 WB_FLUID_CASE(runCavity, "cavity",
 	"lid-driven cavity; --n N (128), --re RE (100; Ghia tables for 100/400/1000), --steps K, --dt DT, "
-	"--tol T (1e-6, steady |du/dt|), --t-max T (200), --cfl C, --vtk 1")
+	"--tol T (1e-6, steady |du/dt|), --t-max T (200), --cfl C, --implicit 1 (Crank-Nicolson viscosity), --vtk 1")
 {
 	const int n = opts.n > 0 ? opts.n : 128;
 	const double re = opts.re > 0 ? opts.re : 100.0;
@@ -66,6 +66,7 @@ WB_FLUID_CASE(runCavity, "cavity",
 	d.bc[int(Face::YMax)].wall_velocity_W = {1.0, 0.0, 0.0};
 	d.nu = 1.0 / re;
 	d.cfl = opts.extraDouble("cfl", 0.5);
+	d.implicit_viscosity = opts.extraInt("implicit", 0) != 0;
 	d.threads = opts.threads;
 	Solver s(d);
 	const Grid& g = s.grid();
@@ -139,6 +140,7 @@ WB_FLUID_CASE(runCavity, "cavity",
 	result.set("cpu_ns_per_cell_step", 1e9 * cpu / (double(g.cells()) * double(std::max(steps, 1L))));
 	result.set("t_end", s.time());
 	result.setBool("steady", steady);
+	result.setBool("implicit_viscosity", d.implicit_viscosity);
 	result.set("steady_residual", residual);
 	result.set("max_divergence_h", s.maxDivergence() * g.dx);
 	if (table >= 0)

@@ -180,3 +180,102 @@ void Poisson::importWisdom(const std::string& wisdom)
 }
 
 }  // namespace wb::fluid
+
+namespace wb::fluid {
+
+Helmholtz::Helmholtz(int dim, const int n[3], const double h[3], const Kind kinds[3], int threads, bool measure,
+	bool parallel)
+	: m_dim(dim), m_parallel(parallel)
+{
+	const double pi = 3.14159265358979323846;
+	m_norm = 1.0;
+	m_m[0] = m_m[1] = m_m[2] = 1;
+	int dims[3];
+	fftw_r2r_kind kf[3], kb[3];
+	for (int a = 0; a < 3; ++a)
+	{
+		if (a >= dim)
+		{
+			m_lam[a].assign(1, 0.0);
+			continue;
+		}
+		const int na = n[a];
+		const Kind k = kinds[a];
+		const int m = k == Kind::FaceDirichlet ? na - 1 : na;
+		m_m[a] = m;
+		m_lam[a].resize(m);
+		for (int l = 0; l < m; ++l)
+		{
+			double th = 0.0;
+			switch (k)
+			{
+			case Kind::Periodic: th = pi * (l <= na / 2 ? l : na - l) / na; break;
+			case Kind::FaceDirichlet: th = pi * (l + 1) / (2.0 * na); break;
+			case Kind::CellDD: th = pi * (l + 1) / (2.0 * na); break;
+			case Kind::CellNN: th = pi * l / (2.0 * na); break;
+			case Kind::CellDN:
+			case Kind::CellND: th = pi * (2 * l + 1) / (4.0 * na); break;
+			}
+			const double s = std::sin(th);
+			m_lam[a][l] = -4.0 * s * s / (h[a] * h[a]);
+		}
+		m_norm *= k == Kind::Periodic ? double(na) : 2.0 * na;
+		const int r = dim - 1 - a;
+		dims[r] = m;
+		switch (k)
+		{
+		case Kind::Periodic: kf[r] = FFTW_R2HC; kb[r] = FFTW_HC2R; break;
+		case Kind::FaceDirichlet: kf[r] = FFTW_RODFT00; kb[r] = FFTW_RODFT00; break;
+		case Kind::CellDD: kf[r] = FFTW_RODFT10; kb[r] = FFTW_RODFT01; break;
+		case Kind::CellNN: kf[r] = FFTW_REDFT10; kb[r] = FFTW_REDFT01; break;
+		case Kind::CellDN: kf[r] = FFTW_RODFT11; kb[r] = FFTW_RODFT11; break;
+		case Kind::CellND: kf[r] = FFTW_REDFT11; kb[r] = FFTW_REDFT11; break;
+		}
+	}
+	m_size = std::size_t(m_m[0]) * m_m[1] * m_m[2];
+	std::lock_guard<std::mutex> lock(planMutex());
+	initThreads();
+	m_buf = static_cast<double*>(fftw_malloc(sizeof(double) * m_size));
+	fftw_plan_with_nthreads(threads);
+	const unsigned flags = measure ? FFTW_MEASURE : FFTW_ESTIMATE;
+	m_fwd = fftw_plan_r2r(dim, dims, m_buf, m_buf, kf, flags);
+	m_bwd = fftw_plan_r2r(dim, dims, m_buf, m_buf, kb, flags);
+	if (!m_fwd || !m_bwd)
+		throw SolverError("FFTW could not plan the Helmholtz transforms");
+	for (std::size_t q = 0; q < m_size; ++q)
+		m_buf[q] = 0.0;
+}
+
+Helmholtz::~Helmholtz()
+{
+	std::lock_guard<std::mutex> lock(planMutex());
+	if (m_fwd)
+		fftw_destroy_plan(static_cast<fftw_plan>(m_fwd));
+	if (m_bwd)
+		fftw_destroy_plan(static_cast<fftw_plan>(m_bwd));
+	if (m_buf)
+		fftw_free(m_buf);
+}
+
+void Helmholtz::solve(double c)
+{
+	fftw_execute(static_cast<fftw_plan>(m_fwd));
+	const int mx = m_m[0], my = m_m[1], mz = m_m[2];
+	const double* lx = m_lam[0].data();
+	const double* ly = m_lam[1].data();
+	const double* lz = m_lam[2].data();
+	const double inv = 1.0 / m_norm;
+	double* b = m_buf;
+#pragma omp parallel for collapse(2) schedule(static) if (m_parallel)
+	for (int k = 0; k < mz; ++k)
+		for (int j = 0; j < my; ++j)
+		{
+			double* row = b + (std::size_t(k) * my + j) * mx;
+			const double lyz = ly[j] + lz[k];
+			for (int i = 0; i < mx; ++i)
+				row[i] *= inv / (1.0 - c * (lx[i] + lyz));
+		}
+	fftw_execute(static_cast<fftw_plan>(m_bwd));
+}
+
+}  // namespace wb::fluid

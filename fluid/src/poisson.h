@@ -44,4 +44,45 @@ private:
 
 }  // namespace wb::fluid
 
+namespace wb::fluid {
+
+// Exact FFT solve of (1 - c L) x = b for one velocity component: L the 2nd-order Laplacian on the
+// component's unknown nodes, with per-axis boundary kinds (homogeneous; inhomogeneous boundary
+// values are moved into b by the caller).
+class Helmholtz
+{
+public:
+	enum class Kind
+	{
+		Periodic,        // DFT (R2HC)
+		FaceDirichlet,   // nodes on faces 1..n-1, both ends Dirichlet (DST-I)
+		CellDD,          // cell-centred, Dirichlet at both faces (DST-II)
+		CellNN,          // cell-centred, Neumann at both faces (DCT-II)
+		CellDN,          // Dirichlet at the min face, Neumann at the max face (DST-IV)
+		CellND,          // Neumann at the min face, Dirichlet at the max face (DCT-IV)
+	};
+	// n[a] cells along each axis, kinds per axis; m[a] (the unknown count) is n - 1 for
+	// FaceDirichlet, else n
+	Helmholtz(int dim, const int n[3], const double h[3], const Kind kinds[3], int threads, bool measure, bool parallel);
+	~Helmholtz();
+	Helmholtz(const Helmholtz&) = delete;
+	Helmholtz& operator=(const Helmholtz&) = delete;
+	double* buffer() { return m_buf; }
+	int m(int a) const { return m_m[a]; }
+	void solve(double c);  // in place on buffer()
+
+private:
+	int m_dim;
+	int m_m[3];
+	std::size_t m_size;
+	double* m_buf = nullptr;
+	void* m_fwd = nullptr;
+	void* m_bwd = nullptr;
+	std::vector<double> m_lam[3];
+	double m_norm = 1.0;
+	bool m_parallel = true;
+};
+
+}  // namespace wb::fluid
+
 #endif

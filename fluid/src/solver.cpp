@@ -85,6 +85,16 @@ Solver::Solver(const SolverDef& def) : m_def(def), m_grid(def.grid), m_impl(std:
 	}
 	if (hasInflow && !m_impl->hasOutflow)
 		bad("bc: an Inflow face needs an Outflow face (the Neumann pressure problem needs zero net flux)");
+	{
+		double maxBc = 0.0;
+		for (int f = 0; f < 2 * naxes; ++f)
+		{
+			const BoundaryDef& b = def.bc[f];
+			const Vec3 v = b.type == BcType::Wall ? b.wall_velocity_W : (b.type == BcType::Inflow ? b.inflow_velocity_W : Vec3{});
+			maxBc = std::max({maxBc, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+		}
+		m_impl->bcSigma = maxBc * (1.0 / g.dx + 1.0 / g.dy + (g.dim == 3 ? 1.0 / g.dz : 0.0));
+	}
 	m_blowup = def.blowup_velocity;
 	if (m_blowup == 0.0)
 		m_blowup = 1000.0 * speedScale;
@@ -145,6 +155,26 @@ Solver::Solver(const SolverDef& def) : m_def(def), m_grid(def.grid), m_impl(std:
 	// parallel loops cost more than they save
 	I.parallel = m_threads > 1 && g.cells() >= 32768;
 	I.poisson = std::make_unique<Poisson>(g.dim, n, h, I.periodic, I.parallel ? m_threads : 1, def.fft_measure, I.parallel);
+	if (def.implicit_viscosity)
+		for (int c = 0; c < g.dim; ++c)
+		{
+			Helmholtz::Kind kinds[3] = {Helmholtz::Kind::Periodic, Helmholtz::Kind::Periodic, Helmholtz::Kind::Periodic};
+			for (int a = 0; a < g.dim; ++a)
+			{
+				if (I.periodic[a])
+					continue;
+				if (a == c)
+				{
+					kinds[a] = Helmholtz::Kind::FaceDirichlet;
+					continue;
+				}
+				auto dir = [&](int f) { return def.bc[f].type == BcType::Wall || def.bc[f].type == BcType::Inflow; };
+				const bool lo = dir(2 * a), hi = dir(2 * a + 1);
+				kinds[a] = lo ? (hi ? Helmholtz::Kind::CellDD : Helmholtz::Kind::CellDN)
+				              : (hi ? Helmholtz::Kind::CellND : Helmholtz::Kind::CellNN);
+			}
+			I.helm[c] = std::make_unique<Helmholtz>(g.dim, n, h, kinds, I.parallel ? m_threads : 1, def.fft_measure, I.parallel);
+		}
 	applyBoundaryConditions(0.0);
 }
 

@@ -33,6 +33,7 @@ struct KernelArgs
 	std::ptrdiff_t origin;  // flat index of (0, 0, 0)
 	bool par;               // run the cell loops in parallel
 	bool quick;             // bounded QUICK advection
+	double cn;              // implicit viscosity: alpha dt nu / 2 (explicit half added here)
 };
 
 // Face value of the advected quantity between c0 and p1 (m1, p2 the next cells out), advecting
@@ -95,12 +96,11 @@ void predictor(const KernelArgs& A)
 						const double uB = face<Quick>(wB, U[i - 2 * sz], U[i - sz], U[i], U[i + sz]);
 						adv += (wT * uT - wB * uB) * idz;
 					}
+					double lap = (U[i + 1] - 2.0 * U[i] + U[i - 1]) * idx2 + (U[i + sy] - 2.0 * U[i] + U[i - sy]) * idy2;
+					if (ThreeD)
+						lap += (U[i + sz] - 2.0 * U[i] + U[i - sz]) * idz2;
 					if (!VarNu)
-					{
-						visc = nu * ((U[i + 1] - 2.0 * U[i] + U[i - 1]) * idx2 + (U[i + sy] - 2.0 * U[i] + U[i - sy]) * idy2);
-						if (ThreeD)
-							visc += nu * (U[i + sz] - 2.0 * U[i] + U[i - sz]) * idz2;
-					}
+						visc = nu * lap;
 					else
 					{
 						const double tE = 2.0 * (nu + N[i]) * (U[i + 1] - U[i]) * idx;
@@ -121,7 +121,7 @@ void predictor(const KernelArgs& A)
 					}
 					const double r = visc - adv;
 					R[i] = r;
-					double s = U[i] + dt * (First ? gm * r : gm * r + rh * Q[i]) - adt * (P[i] - P[i - 1]) * idx - A.dVx;
+					double s = U[i] + dt * (First ? gm * r : gm * r + rh * Q[i]) - adt * (P[i] - P[i - 1]) * idx - A.dVx + A.cn * lap;
 					if (Force)
 						s += adt * F[i];
 					S[i] = s;
@@ -151,12 +151,11 @@ void predictor(const KernelArgs& A)
 						const double vB = face<Quick>(wB, V[i - 2 * sz], V[i - sz], V[i], V[i + sz]);
 						adv += (wT * vT - wB * vB) * idz;
 					}
+					double lap = (V[i + 1] - 2.0 * V[i] + V[i - 1]) * idx2 + (V[i + sy] - 2.0 * V[i] + V[i - sy]) * idy2;
+					if (ThreeD)
+						lap += (V[i + sz] - 2.0 * V[i] + V[i - sz]) * idz2;
 					if (!VarNu)
-					{
-						visc = nu * ((V[i + 1] - 2.0 * V[i] + V[i - 1]) * idx2 + (V[i + sy] - 2.0 * V[i] + V[i - sy]) * idy2);
-						if (ThreeD)
-							visc += nu * (V[i + sz] - 2.0 * V[i] + V[i - sz]) * idz2;
-					}
+						visc = nu * lap;
 					else
 					{
 						const double tN = 2.0 * (nu + N[i]) * (V[i + sy] - V[i]) * idy;
@@ -177,7 +176,7 @@ void predictor(const KernelArgs& A)
 					}
 					const double r = visc - adv;
 					R[i] = r;
-					double s = V[i] + dt * (First ? gm * r : gm * r + rh * Q[i]) - adt * (P[i] - P[i - sy]) * idy - A.dVy;
+					double s = V[i] + dt * (First ? gm * r : gm * r + rh * Q[i]) - adt * (P[i] - P[i - sy]) * idy - A.dVy + A.cn * lap;
 					if (Force)
 						s += adt * F[i];
 					S[i] = s;
@@ -203,9 +202,10 @@ void predictor(const KernelArgs& A)
 					const double fB = Quick ? face<Quick>(wB, W[i - 2 * sz], W[i - sz], W[i], W[i + sz]) : wB;
 					const double adv = (uE * wE - uW * wW) * idx + (vN * wN - vS * wS) * idy + (wT * fT - wB * fB) * idz;
 					double visc;
+					const double lap = (W[i + 1] - 2.0 * W[i] + W[i - 1]) * idx2 + (W[i + sy] - 2.0 * W[i] + W[i - sy]) * idy2
+						+ (W[i + sz] - 2.0 * W[i] + W[i - sz]) * idz2;
 					if (!VarNu)
-						visc = nu * ((W[i + 1] - 2.0 * W[i] + W[i - 1]) * idx2 + (W[i + sy] - 2.0 * W[i] + W[i - sy]) * idy2
-							+ (W[i + sz] - 2.0 * W[i] + W[i - sz]) * idz2);
+						visc = nu * lap;
 					else
 					{
 						const double tT = 2.0 * (nu + N[i]) * (W[i + sz] - W[i]) * idz;
@@ -222,7 +222,7 @@ void predictor(const KernelArgs& A)
 					}
 					const double r = visc - adv;
 					R[i] = r;
-					double s = W[i] + dt * (First ? gm * r : gm * r + rh * Q[i]) - adt * (P[i] - P[i - sz]) * idz - A.dVz;
+					double s = W[i] + dt * (First ? gm * r : gm * r + rh * Q[i]) - adt * (P[i] - P[i - sz]) * idz - A.dVz + A.cn * lap;
 					if (Force)
 						s += adt * F[i];
 					S[i] = s;
@@ -336,6 +336,80 @@ void Solver::project(double alphaDt, bool updatePressure)
 		}
 }
 
+// (1 - cn L) u = u* for each component with its BCs: Dirichlet boundary values (already in the
+// boundary faces and ghosts at t) are moved to the right-hand side.
+void Solver::implicitViscous(double cn, double t)
+{
+	const Grid& g = m_grid;
+	Impl& I = *m_impl;
+	Field* comps[3] = {&m_u, &m_v, &m_w};
+	const double h[3] = {g.dx, g.dy, g.dz};
+	const int n[3] = {g.nx, g.ny, g.nz};
+	const std::ptrdiff_t st[3] = {1, g.sy, g.sz};
+	for (int c = 0; c < g.dim; ++c)
+	{
+		Helmholtz& H = *I.helm[c];
+		double* B = H.buffer();
+		double* F = comps[c]->data() + g.idx(0, 0, 0);
+		int o[3] = {0, 0, 0};  // first unknown along each axis
+		if (!I.periodic[c])
+			o[c] = 1;
+		const int mx = H.m(0), my = H.m(1), mz = H.m(2);
+		auto fidx = [&](int i, int j, int k) { return (i + o[0]) + (j + o[1]) * g.sy + (k + o[2]) * g.sz; };
+#pragma omp parallel for collapse(2) schedule(static) if (I.parallel)
+		for (int k = 0; k < mz; ++k)
+			for (int j = 0; j < my; ++j)
+			{
+				double* b = B + (std::size_t(k) * my + j) * mx;
+				const double* f = F + fidx(0, j, k);
+				for (int i = 0; i < mx; ++i)
+					b[i] = f[i];
+			}
+		// boundary sources
+		for (int a = 0; a < g.dim; ++a)
+		{
+			if (I.periodic[a])
+				continue;
+			const int m[3] = {mx, my, mz};
+			const int b1 = a == 0 ? 1 : 0, b2 = a == 2 ? 1 : 2;
+			const double w = cn / (h[a] * h[a]);
+			for (int side = 0; side < 2; ++side)
+			{
+				const BcType type = m_def.bc[2 * a + side].type;
+				const bool dir = c == a || type == BcType::Wall || type == BcType::Inflow;
+				if (!dir)
+					continue;
+				const int q = side == 0 ? 0 : m[a] - 1;  // packed index of the boundary-adjacent unknown
+				for (int r2 = 0; r2 < m[b2]; ++r2)
+					for (int r1 = 0; r1 < m[b1]; ++r1)
+					{
+						int ijk[3];
+						ijk[a] = q;
+						ijk[b1] = r1;
+						ijk[b2] = r2;
+						const std::size_t pb = std::size_t(ijk[0]) + std::size_t(mx) * (std::size_t(ijk[1]) + std::size_t(my) * ijk[2]);
+						const double* f = F + fidx(ijk[0], ijk[1], ijk[2]);
+						const std::ptrdiff_t s = side == 0 ? -st[a] : st[a];
+						// normal component: the boundary face value; tangential: 2 u_b = ghost + first cell
+						B[pb] += c == a ? w * f[s] : w * (f[s] + f[0]);
+					}
+			}
+		}
+		H.solve(cn);
+#pragma omp parallel for collapse(2) schedule(static) if (I.parallel)
+		for (int k = 0; k < mz; ++k)
+			for (int j = 0; j < my; ++j)
+			{
+				const double* b = B + (std::size_t(k) * my + j) * mx;
+				double* f = F + fidx(0, j, k);
+				for (int i = 0; i < mx; ++i)
+					f[i] = b[i];
+			}
+	}
+	(void)n;
+	(void)t;
+}
+
 void Solver::projectInitial()
 {
 	applyBoundaryConditions(m_time);
@@ -382,7 +456,9 @@ void Solver::runStage(int k, double t0, double dt)
 	A.sy = g.sy; A.sz = g.sz;
 	A.nx = g.nx; A.ny = g.ny; A.nz = g.nz; A.dim = g.dim;
 	A.iu0 = I.periodic[0] ? 0 : 1; A.jv0 = I.periodic[1] ? 0 : 1; A.kw0 = I.periodic[2] ? 0 : 1;
-	A.idx = 1.0 / g.dx; A.idy = 1.0 / g.dy; A.idz = 1.0 / g.dz; A.nu = m_def.nu;
+	const bool implicit = m_def.implicit_viscosity;
+	A.idx = 1.0 / g.dx; A.idy = 1.0 / g.dy; A.idz = 1.0 / g.dz; A.nu = implicit ? 0.0 : m_def.nu;
+	A.cn = implicit ? 0.5 * si.alpha_dt * m_def.nu : 0.0;
 	A.dt = dt; A.gamma = kGamma[k]; A.rho = kRho[k]; A.adt = si.alpha_dt;
 	A.par = I.parallel;
 	A.quick = m_def.advection == Advection::Quick;
@@ -399,6 +475,11 @@ void Solver::runStage(int k, double t0, double dt)
 		I.rw.raw().swap(I.qw.raw());
 	}
 	fillVelocityGhosts(si.t_end);
+	if (implicit && m_def.nu > 0.0)
+	{
+		implicitViscous(A.cn, si.t_end);
+		fillVelocityGhosts(si.t_end);
+	}
 	if (m_forcingFn)
 	{
 		m_forcingFn(*this, si);
@@ -441,7 +522,7 @@ double Solver::stableDt() const
 	double sigma, nut;
 	bool bad;
 	measureState(sigma, nut, bad);
-	const double sv = (m_def.nu + nut) * viscousSum(m_grid);
+	const double sv = ((m_def.implicit_viscosity ? 0.0 : m_def.nu) + nut) * viscousSum(m_grid);
 	const double dc = sigma > 0.0 ? m_def.cfl_max / sigma : 1e300;
 	const double dv = sv > 0.0 ? kViscousLimit / sv : 1e300;
 	return std::min(dc, dv);
@@ -452,7 +533,7 @@ double Solver::adaptiveDt() const
 	double sigma, nut;
 	bool bad;
 	measureState(sigma, nut, bad);
-	const double sv = (m_def.nu + nut) * viscousSum(m_grid);
+	const double sv = ((m_def.implicit_viscosity ? 0.0 : m_def.nu) + nut) * viscousSum(m_grid);
 	const double dc = sigma > 0.0 ? m_def.cfl / sigma : 1e300;
 	const double dv = sv > 0.0 ? m_def.viscous_number / sv : 1e300;
 	return std::min({dc, dv, m_def.dt_max});
@@ -492,7 +573,7 @@ void Solver::measureState(double& sigmaOut, double& nutOut, bool& badOut) const
 				nut = std::max(nut, N[c]);
 			}
 		}
-	sigmaOut = sigma;
+	sigmaOut = std::max(sigma, m_impl->bcSigma);
 	nutOut = nut;
 	badOut = bad != 0;
 }
@@ -551,10 +632,10 @@ double Solver::step(double dtIn)
 	if (dtIn > 0.0)
 	{
 		const double co = dtIn * m_impl->sigmaConv;
-		const double vn = dtIn * (m_def.nu + m_impl->maxNuT) * viscousSum(m_grid);
+		const double vn = dtIn * ((m_def.implicit_viscosity ? 0.0 : m_def.nu) + m_impl->maxNuT) * viscousSum(m_grid);
 		if (co > m_def.cfl_max || vn > kViscousLimit)
 		{
-			const double sv = (m_def.nu + m_impl->maxNuT) * viscousSum(m_grid);
+			const double sv = ((m_def.implicit_viscosity ? 0.0 : m_def.nu) + m_impl->maxNuT) * viscousSum(m_grid);
 			const double lim = std::min(m_impl->sigmaConv > 0.0 ? m_def.cfl_max / m_impl->sigmaConv : 1e300,
 				sv > 0.0 ? kViscousLimit / sv : 1e300);
 			std::ostringstream os;
@@ -567,7 +648,7 @@ double Solver::step(double dtIn)
 	}
 	else
 	{
-		const double sv = (m_def.nu + m_impl->maxNuT) * viscousSum(m_grid);
+		const double sv = ((m_def.implicit_viscosity ? 0.0 : m_def.nu) + m_impl->maxNuT) * viscousSum(m_grid);
 		dt = std::min({m_impl->sigmaConv > 0.0 ? m_def.cfl / m_impl->sigmaConv : 1e300,
 			sv > 0.0 ? m_def.viscous_number / sv : 1e300, m_def.dt_max});
 		if (!(dt < 1e29))

@@ -134,6 +134,10 @@ struct SolverDef
 	double nu = 1.5e-5;   // kinematic viscosity (m^2/s), >= 0
 	double rho = 1.225;   // density (kg/m^3), > 0; only to convert kinematic pressure and forces
 	Advection advection = Advection::Central;
+	// Crank-Nicolson on nu lap(u) inside every RK stage (CaNS's implicit diffusion), solved
+	// exactly with one FFT Helmholtz solve per component and stage; removes the viscous dt limit of
+	// nu (nu_t, if any, stays explicit). For low-Re wall-bounded flows on fine grids.
+	bool implicit_viscosity = false;
 	double cfl = 0.5;     // adaptive dt: Courant number dt * max(|u|/dx + |v|/dy + |w|/dz), (0, cfl_max]
 	double viscous_number = 0.3;  // adaptive dt: dt * max(nu + nu_t) * (1/dx^2 + 1/dy^2 + 1/dz^2),
 	                              // in (0, 0.4125]
@@ -267,6 +271,7 @@ private:
 	void fillVelocityGhosts(double t);
 	void fillScalarGhosts(Field& f);
 	void project(double alphaDt, bool updatePressure);
+	void implicitViscous(double cn, double t);
 
 	SolverDef m_def;
 	Grid m_grid;
