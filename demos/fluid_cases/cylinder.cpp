@@ -121,6 +121,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 		slip.push_back(L.slipAfter / U);
 	}
 	const double wall = clock.seconds();
+	const double cpu = clock.cpuSeconds();
 
 	// averages over whole lift cycles in the second half of the run
 	const double tAvg = t.empty() ? 0.0 : 0.5 * t.back();
@@ -164,6 +165,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 	result.set("cells", double(solver.grid().cells()));
 	result.set("steps", double(steps));
 	result.set("wall_seconds", wall);
+	ic::setCpu(result, cpu, double(solver.grid().cells()) * double(steps));
 	result.set("cd_mean", cdMean);
 	result.set("cl_amplitude", clAmp);
 	result.set("strouhal", st);

@@ -36,7 +36,7 @@ struct RotationResult
 	double cycles = 0.0;
 	long steps = 0;
 	std::size_t cells = 0;
-	double wall = 0.0;
+	double wall = 0.0, cpu = 0.0;
 	double slipMax = 0.0;
 	std::vector<double> t, cd, cl, cm;
 };
@@ -134,6 +134,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 		}
 	}
 	r.wall = clock.seconds();
+	r.cpu = clock.cpuSeconds();
 	r.cells = solver.grid().cells();
 	r.cycles = sw / period;
 	if (sw > 0.0)
@@ -194,6 +195,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		result.set("cells", double(r.cells));
 		result.set("steps", double(r.steps));
 		result.set("wall_seconds", r.wall);
+		ic::setCpu(result, r.cpu, double(r.cells) * double(r.steps));
 		result.set("omega_star", r.omegaStar);
 		result.set("cd_mean", r.cdMean);
 		result.set("cl_mean", r.clMean);
@@ -208,7 +210,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	const std::vector<double> list =
 	    parseList(opts.extraString("omega-list", "0.1,0.25,0.4,0.55,0.7,0.85,1.0,1.2,1.5,2.0,2.5"));
 	std::vector<std::vector<double>> table, signedRows;
-	double wall = 0.0, cellSteps = 0.0;
+	double wall = 0.0, cpu = 0.0, cellSteps = 0.0;
 	long steps = 0;
 	std::size_t cells = 0;
 	std::vector<double> ws, cds, cls, cms, cdr, clr, cmr;
@@ -228,6 +230,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		clr.push_back(r.clRms);
 		cmr.push_back(r.cmRms);
 		wall += r.wall;
+		cpu += r.cpu;
 		steps += r.steps;
 		cells = r.cells;
 		cellSteps += double(r.cells) * double(r.steps);
@@ -251,6 +254,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	result.set("cells", double(cells));
 	result.set("steps", double(steps));
 	result.set("wall_seconds", wall);
+	ic::setCpu(result, cpu, cellSteps);
 	// the driver's ns_per_cell_step uses cells * steps of the last run; this is the sweep's own
 	result.set("sweep_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * wall / cellSteps : std::nan(""));
 	result.set("cm_zero_omega_star", zero);

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -74,19 +75,29 @@ inline std::vector<double> upCrossings(const std::vector<double>& t, const std::
 	return out;
 }
 
-// the stepping loop's wall clock
+// the stepping loop's wall clock and process CPU time (all threads; the machine is shared, so
+// the CPU figure is the fairer cost measure)
 class Stopwatch
 {
 public:
-	Stopwatch() : m_t0(std::chrono::steady_clock::now()) {}
+	Stopwatch() : m_t0(std::chrono::steady_clock::now()), m_c0(std::clock()) {}
 	double seconds() const
 	{
 		return std::chrono::duration<double>(std::chrono::steady_clock::now() - m_t0).count();
 	}
+	double cpuSeconds() const { return double(std::clock() - m_c0) / CLOCKS_PER_SEC; }
 
 private:
 	std::chrono::steady_clock::time_point m_t0;
+	std::clock_t m_c0;
 };
+
+// cpu_seconds and cpu_ns_per_cell_step figures
+inline void setCpu(FluidCaseResult& result, double cpu, double cellSteps)
+{
+	result.set("cpu_seconds", cpu);
+	result.set("cpu_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * cpu / cellSteps : std::nan(""));
+}
 
 // a time-history plot of several coefficient series into a PNG file
 inline void plotHistory(const std::string& path, const std::string& title, const std::vector<double>& t,

@@ -89,6 +89,7 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 			slipMax = std::max(slipMax, Ld.slipAfter / U);
 	}
 	const double wall = clock.seconds();
+	const double cpu = clock.cpuSeconds();
 	double sw = 0.0, sd = 0.0, sl = 0.0, ss = 0.0, sd2 = 0.0;
 	for (std::size_t i = 0; i < t.size(); ++i)
 		if (t[i] > tAvg)
@@ -108,6 +109,7 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	result.set("cells", double(solver.grid().cells()));
 	result.set("steps", double(steps));
 	result.set("wall_seconds", wall);
+	ic::setCpu(result, cpu, double(solver.grid().cells()) * double(steps));
 	result.set("cd_mean", sw > 0.0 ? sd / sw : std::nan(""));
 	result.set("cl_mean", sw > 0.0 ? sl / sw : std::nan(""));
 	result.set("cs_mean", sw > 0.0 ? ss / sw : std::nan(""));
