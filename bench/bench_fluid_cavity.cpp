@@ -33,6 +33,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
@@ -66,6 +67,22 @@ const double kGhiaV[][4] = {
 double now()
 {
 	return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// user + system CPU seconds of this process (self) or of its waited-for children
+double cpuSeconds(bool children)
+{
+	rusage r{};
+	getrusage(children ? RUSAGE_CHILDREN : RUSAGE_SELF, &r);
+	return r.ru_utime.tv_sec + r.ru_stime.tv_sec + 1e-6 * (r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+}
+
+std::string loadAverage()
+{
+	std::ifstream f("/proc/loadavg");
+	std::string a, b, c;
+	f >> a >> b >> c;
+	return a + " " + b + " " + c;
 }
 
 // cell-centred velocity of an n x n cavity, index i + n j
@@ -165,7 +182,7 @@ CellField cellField(const Solver& s)
 
 struct OurRun
 {
-	double wall = 0.0, dt = 0.0;
+	double wall = 0.0, cpu = 0.0, dt = 0.0;
 	long steps = 0;
 	bool dtReduced = false;
 };
@@ -184,10 +201,11 @@ OurRun runOursFixed(int n, double re, double dt, double physicalTime, int thread
 		r.dtReduced = true;
 	}
 	r.steps = long(std::lround(physicalTime / r.dt));
-	const double t0 = now();
+	const double t0 = now(), c0 = cpuSeconds(false);
 	for (long m = 0; m < r.steps; ++m)
 		s.step(r.dt);
 	r.wall = now() - t0;
+	r.cpu = cpuSeconds(false) - c0;
 	return r;
 }
 
@@ -332,11 +350,13 @@ CellField readU(const std::string& path, int n)
 	return f;
 }
 
-double runFoam(const std::string& caseDir)
+// wall seconds of the icoFoam process; its CPU seconds (user + system) in cpu
+double runFoam(const std::string& caseDir, double& cpu)
 {
-	const double t0 = now();
+	const double t0 = now(), c0 = cpuSeconds(true);
 	if (run("cd '" + caseDir + "' && icoFoam > log.icoFoam 2>&1") != 0)
 		throw std::runtime_error("icoFoam failed; see " + caseDir + "/log.icoFoam");
+	cpu = cpuSeconds(true) - c0;
 	return now() - t0;
 }
 
@@ -406,24 +426,28 @@ int main(int argc, char** argv)
 		setenv("WM_PROJECT_DIR", "/usr/share/openfoam", 0);
 	const double T = steps * dt, cells = double(n) * n;
 	std::printf("bench_fluid_cavity: lid-driven cavity Re %g, %d^2 cells, %ld steps of dt %g (t = %g), Co = %.3f\n", re, n, steps, dt, T, dt * n);
+	std::printf("load average: %s (2 cores shared: wall times inflate under load; the CPU-second ratio is the steadier figure)\n", loadAverage().c_str());
 
 	// 1. timing
 	const OurRun ours = runOursFixed(n, re, dt, T, threads);
 	const double oursNs = 1e9 * ours.wall / (cells * ours.steps);
-	std::printf("\nwindborne (%d thread%s): %ld steps of dt %.4g%s, wall %.3f s, %.1f ns/cell/step\n", threads, threads > 1 ? "s" : "",
-		ours.steps, ours.dt, ours.dtReduced ? " (explicit viscous limit: dt nu 2/h^2 = 0.4)" : "", ours.wall, oursNs);
+	std::printf("\nwindborne (%d thread%s): %ld steps of dt %.4g%s, wall %.3f s (CPU %.3f s), %.1f ns/cell/step wall\n", threads, threads > 1 ? "s" : "",
+		ours.steps, ours.dt, ours.dtReduced ? " (explicit viscous limit: dt nu 2/h^2 = 0.4)" : "", ours.wall, ours.cpu, oursNs);
 	if (foamThere)
 	{
 		try
 		{
 			const std::string d = prepareCase(caseDir, n, re, dt, T, steps);
-			const double wall = runFoam(d);
+			double cpuF = 0.0;
+			const double wall = runFoam(d, cpuF);
 			const double foamNs = 1e9 * wall / (cells * steps);
-			std::printf("icoFoam (1 process, PISO 2 correctors, GAMG p): %ld steps of dt %g, wall %.3f s (incl. start-up), %.1f ns/cell/step\n",
-				steps, dt, wall, foamNs);
+			std::printf("icoFoam (1 process, PISO 2 correctors, GAMG p): %ld steps of dt %g, wall %.3f s (CPU %.3f s; incl. start-up), %.1f ns/cell/step wall\n",
+				steps, dt, wall, cpuF, foamNs);
 			std::printf("anchor (fluid-benchmarks.md, issue 3): icoFoam 30.8 s for 200 steps at 256^2, ~2,350 ns/cell/step\n");
-			std::printf("ratio icoFoam / windborne: per cell-step %.2f, for the same physical time t = %g: %.2f (target >= 10)\n",
+			std::printf("ratio icoFoam / windborne, wall: per cell-step %.2f, for the same physical time t = %g: %.2f (target >= 10)\n",
 				foamNs / oursNs, T, wall / ours.wall);
+			std::printf("ratio icoFoam / windborne, CPU seconds: per cell-step %.2f, same physical time %.2f\n",
+				(cpuF / steps) / (ours.cpu / ours.steps), cpuF / ours.cpu);
 			run("rm -rf '" + d + "'");
 		}
 		catch (const std::exception& e)
@@ -439,11 +463,13 @@ int main(int argc, char** argv)
 		CellField last, prev;
 		double wall = 0.0;
 		long st = 0;
+		const double cpu0 = cpuSeconds(false);
 		runOursSteady(steadyN, re, steadyTime, threads, last, prev, wall, st);
+		const double cpuOurs = cpuSeconds(false) - cpu0;
 		double eu, ev;
 		ghiaError(last, re, eu, ev);
-		std::printf("  windborne: %ld adaptive steps, wall %.2f s, max|u-u_Ghia| %.4f, max|v-v_Ghia| %.4f, max change over the last time unit %.2e\n",
-			st, wall, eu, ev, maxChange(last, prev));
+		std::printf("  windborne: %ld adaptive steps, wall %.2f s (CPU %.2f s), max|u-u_Ghia| %.4f, max|v-v_Ghia| %.4f, max change over the last time unit %.2e\n",
+			st, wall, cpuOurs, eu, ev, maxChange(last, prev));
 		if (!out.empty())
 		{
 			std::ofstream fu(out + "/cavity_u_centerline.csv"), fv(out + "/cavity_v_centerline.csv");
@@ -464,7 +490,8 @@ int main(int argc, char** argv)
 				const long total = long(std::lround(steadyTime / dtF));
 				const long every = long(std::lround(1.0 / dtF));
 				const std::string d = prepareCase(caseDir, steadyN, re, dtF, total * dtF, every);
-				const double wallF = runFoam(d);
+				double cpuF = 0.0;
+				const double wallF = runFoam(d, cpuF);
 				const auto dirs = timeDirs(d);
 				if (dirs.size() < 2)
 					throw std::runtime_error("fewer than two time directories in " + d);
@@ -472,10 +499,10 @@ int main(int argc, char** argv)
 				const CellField fp = readU(d + "/" + dirs[dirs.size() - 2].second + "/U", steadyN);
 				double eu2, ev2;
 				ghiaError(fl, re, eu2, ev2);
-				std::printf("  icoFoam:   %ld steps of dt %.5f, wall %.2f s, max|u-u_Ghia| %.4f, max|v-v_Ghia| %.4f, max change over the last %g time units %.2e\n",
-					total, dtF, wallF, eu2, ev2, dirs.back().first - dirs[dirs.size() - 2].first, maxChange(fl, fp));
+				std::printf("  icoFoam:   %ld steps of dt %.5f, wall %.2f s (CPU %.2f s), max|u-u_Ghia| %.4f, max|v-v_Ghia| %.4f, max change over the last %g time units %.2e\n",
+					total, dtF, wallF, cpuF, eu2, ev2, dirs.back().first - dirs[dirs.size() - 2].first, maxChange(fl, fp));
 				std::printf("  Ghia error ratio icoFoam / windborne: u %.2f, v %.2f (>= 1: ours equal or smaller)\n", eu2 / eu, ev2 / ev);
-				std::printf("  time to steady state: icoFoam / windborne = %.2f\n", wallF / wall);
+				std::printf("  time to steady state: icoFoam / windborne = %.2f wall, %.2f CPU\n", wallF / wall, cpuF / cpuOurs);
 				if (!out.empty())
 				{
 					std::ofstream fu(out + "/cavity_u_centerline_icofoam.csv"), fv(out + "/cavity_v_centerline_icofoam.csv");

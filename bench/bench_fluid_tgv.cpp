@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <sys/resource.h>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,14 @@ constexpr double kCansNs2 = 350.0;  // ns/cell/step, 2 MPI ranks (fluid-benchmar
 double now()
 {
 	return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// user + system CPU seconds of this process (all threads)
+double cpuSeconds()
+{
+	rusage r{};
+	getrusage(RUSAGE_SELF, &r);
+	return r.ru_utime.tv_sec + r.ru_stime.tv_sec + 1e-6 * (r.ru_utime.tv_usec + r.ru_stime.tv_usec);
 }
 
 std::string loadAverage()
@@ -80,6 +89,7 @@ void setTgv(Solver& s)
 struct Timing
 {
 	double secondsPerStep = 0.0, nsPerCellStep = 0.0, dt = 0.0;
+	double cpuPerStep = 0.0;  // CPU seconds per step summed over threads, mean over all blocks
 };
 
 // the fastest of `repeats` blocks of `steps` steps (the machine is shared: the minimum is the
@@ -91,6 +101,7 @@ Timing timeSteps(int n, int threads, int steps, int repeats)
 	const double dt = s.adaptiveDt();
 	s.step(dt);  // warm-up (first touch, caches)
 	double best = 1e300;
+	const double c0 = cpuSeconds();
 	for (int r = 0; r < repeats; ++r)
 	{
 		const double t0 = now();
@@ -98,7 +109,9 @@ Timing timeSteps(int n, int threads, int steps, int repeats)
 			s.step(dt);
 		best = std::min(best, (now() - t0) / steps);
 	}
-	return {best, 1e9 * best / double(s.grid().cells()), dt};
+	Timing t{best, 1e9 * best / double(s.grid().cells()), dt};
+	t.cpuPerStep = (cpuSeconds() - c0) / (double(steps) * repeats);
+	return t;
 }
 
 }  // namespace
@@ -138,9 +151,11 @@ int main(int argc, char** argv)
 	std::printf("load average before: %s (2 cores shared; other jobs inflate our times)\n", loadAverage().c_str());
 	const Timing t1 = timeSteps(n, 1, steps, repeats);
 	const Timing t2 = timeSteps(n, 2, steps, repeats);
-	std::printf("\n%-28s %12s %14s %16s %18s\n", "run", "s/step", "ns/cell/step", "CaNS ns/c/s", "CaNS / ours");
-	std::printf("%-28s %12.4f %14.1f %16.1f %18.2f\n", "windborne 1 thread", t1.secondsPerStep, t1.nsPerCellStep, kCansNs1, kCansNs1 / t1.nsPerCellStep);
-	std::printf("%-28s %12.4f %14.1f %16.1f %18.2f\n", "windborne 2 threads", t2.secondsPerStep, t2.nsPerCellStep, kCansNs2, kCansNs2 / t2.nsPerCellStep);
+	std::printf("\n%-22s %10s %14s %14s %16s %14s\n", "run", "s/step", "ns/cell/step", "CPU s/step", "CaNS ns/c/s", "CaNS / ours");
+	std::printf("%-22s %10.4f %14.1f %14.4f %16.1f %14.2f\n", "windborne 1 thread", t1.secondsPerStep, t1.nsPerCellStep, t1.cpuPerStep, kCansNs1, kCansNs1 / t1.nsPerCellStep);
+	std::printf("%-22s %10.4f %14.1f %14.4f %16.1f %14.2f\n", "windborne 2 threads", t2.secondsPerStep, t2.nsPerCellStep, t2.cpuPerStep, kCansNs2, kCansNs2 / t2.nsPerCellStep);
+	std::printf("(wall times: fastest block; CPU s/step: all threads, mean over the blocks; a CPU/wall ratio\n"
+	            " well below the thread count means the threads were waiting for cores)\n");
 	std::printf("OpenMP speed-up 1 -> 2 threads: %.2f (target >= 1.7)\n", t1.secondsPerStep / t2.secondsPerStep);
 	if (n != 128)
 		std::printf("note: the CaNS anchors are for 128^3; at %d^3 the ratios compare different sizes\n", n);
