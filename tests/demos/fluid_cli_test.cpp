@@ -1,0 +1,101 @@
+// wb_fluid, run as a user would: summary.json figures, case files, and input errors.
+#include <cmath>
+
+#include "tool_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+using wb::testing_tools::readCsv;
+using wb::testing_tools::readText;
+using wb::testing_tools::runTool;
+using wb::testing_tools::TempDir;
+
+namespace {
+
+// the number after "key": in a flat JSON object (NaN when absent)
+double jsonNumber(const std::string& json, const std::string& key)
+{
+	const std::size_t at = json.find("\"" + key + "\":");
+	if (at == std::string::npos)
+		return std::nan("");
+	return std::strtod(json.c_str() + at + key.size() + 3, nullptr);
+}
+
+}  // namespace
+
+TEST(FluidCli, TaylorGreen2dSummary)
+{
+	TempDir dir("wb_fluid_tg");
+	const auto r = runTool("wb_fluid", {"taylor-green", "--n", "16", "--threads", "1", "--out", dir.file("out")}, dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const std::string js = readText(dir.file("out/summary.json"));
+	EXPECT_EQ(jsonNumber(js, "cells"), 256.0);
+	EXPECT_GT(jsonNumber(js, "steps"), 5.0);
+	EXPECT_EQ(jsonNumber(js, "threads"), 1.0);
+	EXPECT_GT(jsonNumber(js, "wall_seconds"), 0.0);
+	EXPECT_NEAR(jsonNumber(js, "ns_per_cell_step"),
+		1e9 * jsonNumber(js, "wall_seconds") / (256.0 * jsonNumber(js, "steps")), 1e-6 * jsonNumber(js, "ns_per_cell_step"));
+	// 2nd-order error at 16^2 (TGV, t = 1, Re 100): 1.3e-4 measured in tests/fluid
+	EXPECT_LT(jsonNumber(js, "error_l2"), 5e-4);
+	EXPECT_GT(jsonNumber(js, "error_l2"), 0.0);
+	EXPECT_NE(js.find("\"case\": \"taylor-green\""), std::string::npos);
+}
+
+TEST(FluidCli, TaylorGreen3dEnergyHistory)
+{
+	TempDir dir("wb_fluid_tg3");
+	const auto r = runTool("wb_fluid", {"taylor-green", "--dim", "3", "--n", "8", "--steps", "3", "--out", dir.path()}, dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const auto csv = readCsv(dir.file("energy.csv"));
+	EXPECT_EQ(csv.header, "t,kinetic_energy,dissipation_dEdt,dissipation_viscous");
+	ASSERT_EQ(csv.rows.size(), 4u);
+	EXPECT_NEAR(csv.rows[0][1], 0.125, 1e-12);  // E0 = 1/8 for the 3D TGV
+	EXPECT_LT(csv.rows[3][1], csv.rows[0][1]);
+	const std::string js = readText(dir.file("summary.json"));
+	EXPECT_GT(jsonNumber(js, "peak_dissipation"), 0.0);
+	EXPECT_EQ(jsonNumber(js, "steps"), 3.0);
+}
+
+TEST(FluidCli, CavityCentrelines)
+{
+	TempDir dir("wb_fluid_cav");
+	const auto r = runTool("wb_fluid", {"cavity", "--n", "16", "--steps", "20", "--out", dir.path()}, dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const auto u = readCsv(dir.file("u_centerline.csv"));
+	const auto v = readCsv(dir.file("v_centerline.csv"));
+	EXPECT_EQ(u.header, "y,u");
+	EXPECT_EQ(v.header, "x,v");
+	ASSERT_EQ(u.rows.size(), 18u);
+	ASSERT_EQ(v.rows.size(), 18u);
+	EXPECT_EQ(u.rows.back()[0], 1.0);
+	EXPECT_EQ(u.rows.back()[1], 1.0);  // the lid
+	EXPECT_EQ(u.rows.front()[1], 0.0);
+	EXPECT_GT(u.rows[16][1], 0.0);  // dragged by the lid
+	const std::string js = readText(dir.file("summary.json"));
+	EXPECT_EQ(jsonNumber(js, "steps"), 20.0);
+	EXPECT_GT(jsonNumber(js, "ghia_max_du"), 0.0);
+}
+
+TEST(FluidCli, BadInputIsAClearError)
+{
+	TempDir dir("wb_fluid_bad");
+	auto r = runTool("wb_fluid", {"cavity", "--n", "1", "--out", dir.path()}, dir);
+	EXPECT_EQ(r.exitCode, 1);
+	EXPECT_NE(r.err.find("--n = 1 is out of range: must be an integer in [2, 100000]"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {"no-such-case", "--out", dir.path()}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("unknown case 'no-such-case'"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {"cavity", "--n", "8"}, dir);
+	EXPECT_EQ(r.exitCode, 1);
+	EXPECT_NE(r.err.find("--out DIR is required"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {"taylor-green", "--dim", "4", "--out", dir.path()}, dir);
+	EXPECT_EQ(r.exitCode, 1);
+	EXPECT_NE(r.err.find("--dim = 4 is out of range"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {"cavity", "--n", "16", "--dt", "1", "--steps", "2", "--out", dir.path()}, dir);
+	EXPECT_EQ(r.exitCode, 1);
+	EXPECT_NE(r.err.find("dt = 1 s is above the stability limit"), std::string::npos) << r.err;
+	EXPECT_TRUE(dir.entries().empty() || readText(dir.file("summary.json")).empty());
+}
