@@ -627,6 +627,13 @@ double Solver::step(double dtIn)
 {
 	if (!(std::isfinite(dtIn) && dtIn >= 0.0))
 		throw InputError("dt = " + fmt(dtIn) + " s is out of range: must be finite and >= 0 s (0 = adaptive)");
+	if (m_step == 0 && m_def.blowup_velocity == 0.0)
+	{
+		// automatic limit: 1000 x the largest of 1 m/s, the boundary speeds and the initial max |u|
+		const double s0 = maxSpeed();
+		if (std::isfinite(s0))
+			m_blowup = std::max(m_blowup, 1000.0 * s0);
+	}
 	scanState("before the step");
 	double dt = dtIn;
 	if (dtIn > 0.0)
