@@ -100,7 +100,7 @@ TEST(Determinism, FixedSceneHash)
 	EXPECT_GE(a.impacts, 1);
 	EXPECT_LT(a.xMin, 13.0);  // at least one plate is held up by the box (x in [11, 13] m)
 	// recorded with this build (Debian 12 GCC 12, Bullet 3.24 float64, Release)
-	const std::uint64_t recorded = 0xc46b7842cda8eb3eull;  // re-recorded at af51073 (QS3D means-only path)
+	const std::uint64_t recorded = 0x320478fdda5585ffull;  // re-recorded at 4c117c6 (QS3D in one pass)
 	char got[32];
 	std::snprintf(got, sizeof got, "0x%016" PRIx64, a.hash);
 	EXPECT_EQ(a.hash, recorded) << "the scene hash is now " << got
