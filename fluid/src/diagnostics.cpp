@@ -237,16 +237,25 @@ void Solver::sampleVelocityRelative(const double* xyz, double* uvw, std::size_t 
 
 void Solver::sampleVelocity(const double* xyz_W, double* uvw_W, std::size_t n) const
 {
+	sampleVelocity(xyz_W, 3, uvw_W, 3, n);
+}
+
+void Solver::sampleVelocity(const double* xyz_W, std::size_t si, double* uvw_W, std::size_t so, std::size_t n) const
+{
+	if (si < 3 || so < 3)
+		throw InputError("sampleVelocity strides = (" + std::to_string(si) + ", " + std::to_string(so)
+			+ ") are out of range: must be >= 3 doubles");
 	const Grid& g = m_grid;
 	const Vec3 V = frameVelocity_W();
 	for (std::size_t q = 0; q < n; ++q)
 	{
-		const double x = xyz_W[3 * q] - m_framePos_W.x, y = xyz_W[3 * q + 1] - m_framePos_W.y,
-			z = xyz_W[3 * q + 2] - m_framePos_W.z;
+		const double* p = xyz_W + si * q;
+		double* o = uvw_W + so * q;
+		const double x = p[0] - m_framePos_W.x, y = p[1] - m_framePos_W.y, z = p[2] - m_framePos_W.z;
 		requireInside(g, x, y, z, q, "world point minus frame position");
-		uvw_W[3 * q] = interp(g, m_u, x, y, z, 0.0, 0.5, 0.5) + V.x;
-		uvw_W[3 * q + 1] = interp(g, m_v, x, y, z, 0.5, 0.0, 0.5) + V.y;
-		uvw_W[3 * q + 2] = (g.dim == 3 ? interp(g, m_w, x, y, z, 0.5, 0.5, 0.0) : 0.0) + V.z;
+		o[0] = interp(g, m_u, x, y, z, 0.0, 0.5, 0.5) + V.x;
+		o[1] = interp(g, m_v, x, y, z, 0.5, 0.0, 0.5) + V.y;
+		o[2] = (g.dim == 3 ? interp(g, m_w, x, y, z, 0.5, 0.5, 0.0) : 0.0) + V.z;
 	}
 }
 

@@ -373,6 +373,18 @@ TEST(Sampling, ExactForLinearFields)
 			std::fabs(uvw[3 * q + 2] - lin(2, x, y, z) + 0.2)});
 	}
 	EXPECT_LT(err, 1e-13);
+	// strided form (btVector3-like, 4 doubles per point) gives the same numbers
+	std::vector<double> xyz4(4 * n), uvw4(4 * n, -7.0);
+	for (int q = 0; q < n; ++q)
+		for (int c = 0; c < 3; ++c)
+			xyz4[4 * q + c] = xyz[3 * q + c];
+	s.sampleVelocity(xyz4.data(), 4, uvw4.data(), 4, n);
+	for (int q = 0; q < n; ++q)
+	{
+		for (int c = 0; c < 3; ++c)
+			EXPECT_EQ(uvw4[4 * q + c], uvw[3 * q + c]);
+		EXPECT_EQ(uvw4[4 * q + 3], -7.0);  // padding untouched
+	}
 	const double outside[3] = {5.0 - 0.31, -0.5, 2.5};
 	double o[3];
 	const std::string msg = errorOf([&] { s.sampleVelocity(outside, o, 1); });

@@ -230,6 +230,11 @@ public:
 	// (x0, y0, z0, x1, ...). Trilinear interpolation of each staggered component (bilinear in 2D,
 	// where w = 0 and z is ignored). InputError for a point outside the box. Thread-safe (const).
 	void sampleVelocity(const double* xyz_W, double* uvw_W, std::size_t n) const;
+	// Same with strides (in doubles) between consecutive points and results, e.g. 4 for arrays of
+	// double-precision btVector3 (x, y, z, pad): the plugin's WindField::velocity can pass its
+	// arrays straight through. strides >= 3.
+	void sampleVelocity(const double* xyz_W, std::size_t strideIn, double* uvw_W, std::size_t strideOut,
+		std::size_t n) const;
 	// Same, frame coordinates in, velocity relative to the frame out.
 	void sampleVelocityRelative(const double* xyz_F, double* uvw_F, std::size_t n) const;
 	// Kinematic pressure (m^2/s^2) at world points, trilinear from cell centres.
