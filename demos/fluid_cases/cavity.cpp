@@ -51,7 +51,7 @@ const double kGhiaV[3][15] = {
 
 WB_FLUID_CASE(runCavity, "cavity",
 	"lid-driven cavity; --n N (128), --re RE (100; Ghia tables for 100/400/1000), --steps K, --dt DT, "
-	"--tol T (1e-6, steady |du/dt|), --t-max T (200), --cfl C, --implicit 1 (Crank-Nicolson viscosity), --vtk 1")
+	"--tol T (1e-6, steady |du/dt|), --t-max T (200), --cfl C, --implicit 1 (Crank-Nicolson viscosity), --advection central|quick, --vtk 1")
 {
 	const int n = opts.n > 0 ? opts.n : 128;
 	const double re = opts.re > 0 ? opts.re : 100.0;
@@ -67,6 +67,12 @@ WB_FLUID_CASE(runCavity, "cavity",
 	d.nu = 1.0 / re;
 	d.cfl = opts.extraDouble("cfl", 0.5);
 	d.implicit_viscosity = opts.extraInt("implicit", 0) != 0;
+	{
+		const std::string adv = opts.extraString("advection", "central");
+		if (adv != "central" && adv != "quick")
+			throw std::invalid_argument("--advection = '" + adv + "' is not a scheme: must be central or quick");
+		d.advection = adv == "quick" ? Advection::Quick : Advection::Central;
+	}
 	d.threads = opts.threads;
 	Solver s(d);
 	const Grid& g = s.grid();

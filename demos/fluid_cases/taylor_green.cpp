@@ -45,7 +45,7 @@ SolverDef tgvDef(int dim, int n, double re, int threads)
 
 WB_FLUID_CASE(runTaylorGreen, "taylor-green",
 	"Taylor-Green vortex; --dim 2|3, --n N (64), --re RE (2D 100, 3D 1600), --t-end T (2D 1, 3D 20), "
-	"--steps K, --dt DT, --cfl C, --sample-every S (3D, 1), --vtk 1")
+	"--steps K, --dt DT, --cfl C, --sample-every S (3D, 1), --implicit 1, --advection central|quick, --vtk 1")
 {
 	const int dim = opts.extraInt("dim", 2);
 	if (dim != 2 && dim != 3)
@@ -58,6 +58,13 @@ WB_FLUID_CASE(runTaylorGreen, "taylor-green",
 		throw std::invalid_argument("--sample-every must be >= 1");
 	SolverDef d = tgvDef(dim, n, re, opts.threads);
 	d.cfl = opts.extraDouble("cfl", 0.5);
+	d.implicit_viscosity = opts.extraInt("implicit", 0) != 0;
+	{
+		const std::string adv = opts.extraString("advection", "central");
+		if (adv != "central" && adv != "quick")
+			throw std::invalid_argument("--advection = '" + adv + "' is not a scheme: must be central or quick");
+		d.advection = adv == "quick" ? Advection::Quick : Advection::Central;
+	}
 	Solver s(d);
 	const Grid& g = s.grid();
 	for (int k = 0; k < g.nz; ++k)
