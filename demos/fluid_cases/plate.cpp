@@ -59,7 +59,11 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	attachLes(solver, les);
 	ic::uniformStart(solver, U);
 
-	ImmersedBoundary ibm = makeImmersedBoundary(solver);
+	IbmParams ip;
+	ip.iterations = opts.extraInt("iterations", ip.iterations);
+	ip.spacingFactor = opts.extraDouble("spacing", ip.spacingFactor);
+	ip.kernel = opts.extraString("kernel", "roma") == "peskin" ? DeltaKernel::Peskin4 : DeltaKernel::Roma3;
+	ImmersedBoundary ibm = makeImmersedBoundary(solver, ip);
 	BodyDef body;
 	body.name = "plate";
 	body.shape.kind = ShapeKind::Plate;
