@@ -9,6 +9,7 @@
 #include "fluid_case.h"
 
 #include <omp.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cmath>
@@ -72,6 +73,11 @@ long parseInteger(const std::string& key, const std::string& value, long lo, lon
 
 int main(int argc, char** argv)
 {
+	// OpenMP threads that spin while waiting burn the time slice their partner needs on a shared
+	// machine (threaded FFT 2.2x slower at load average 6). libgomp reads OMP_WAIT_POLICY when it
+	// loads, so re-execute once with PASSIVE unless the user chose a policy.
+	if (!std::getenv("OMP_WAIT_POLICY") && setenv("OMP_WAIT_POLICY", "PASSIVE", 1) == 0)
+		execv("/proc/self/exe", argv);  // returns only on failure: carry on with the default
 	try
 	{
 		if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
@@ -159,6 +165,8 @@ int main(int argc, char** argv)
 				out.set("ns_per_cell_step", 1e9 * wall / (cells * steps));
 		}
 		out.set("total_seconds", total);
+		const char* policy = std::getenv("OMP_WAIT_POLICY");
+		out.set("omp_wait_policy", policy ? policy : "default");
 		wb::writeFileAtomically(opts.out + "/summary.json", out.json());
 		std::printf("%s", out.json().c_str());
 		return 0;
