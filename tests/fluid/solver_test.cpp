@@ -551,3 +551,46 @@ TEST(Output, VtkAndProbes)
 	EXPECT_EQ(header, "t,u_0,v_0,w_0,u_1,v_1,w_1");
 	std::remove(csv.c_str());
 }
+
+// The threaded path (>= 32768 cells, 2 threads, threaded FFTW plan) is deterministic too: a
+// restart matches the uninterrupted run bit for bit.
+TEST(Checkpoint, RestartBitForBitThreaded)
+{
+	const std::string path = tmpPath("restart_mt.ckpt");
+	auto make = [] {
+		SolverDef d = makeDef(3, 32, 1.0, BcType::Periodic);
+		d.bc[2].type = d.bc[3].type = BcType::Wall;
+		d.bc[3].wall_velocity_W = {1.0, 0.0, 0.3};
+		d.nu = 1e-3;
+		d.threads = 2;
+		d.fft_measure = false;  // (the MEASURE + wisdom path is covered by RestartBitForBit)
+		auto s = std::make_unique<Solver>(d);
+		randomVelocity(*s, 5u);
+		s->projectInitial();
+		s->setEddyViscosity([](const Solver& sv, const StageInfo&, Field& nut) {
+			const Grid& g = sv.grid();
+			for (int k = 0; k < g.nz; ++k)
+				for (int j = 0; j < g.ny; ++j)
+					for (int i = 0; i < g.nx; ++i)
+						nut(i, j, k) = 2e-4 * std::fabs(sv.v()(i, j + 1, k) - sv.v()(i, j, k));
+		});
+		return s;
+	};
+	auto a = make();
+	for (int n = 0; n < 6; ++n)
+		a->step();
+	auto b = make();
+	for (int n = 0; n < 3; ++n)
+		b->step();
+	b->saveCheckpoint(path);
+	auto c = make();
+	c->loadCheckpoint(path);
+	for (int n = 0; n < 3; ++n)
+		c->step();
+	EXPECT_TRUE(bitEqual(c->u(), a->u()));
+	EXPECT_TRUE(bitEqual(c->v(), a->v()));
+	EXPECT_TRUE(bitEqual(c->w(), a->w()));
+	EXPECT_TRUE(bitEqual(c->p(), a->p()));
+	EXPECT_EQ(c->time(), a->time());
+	std::remove(path.c_str());
+}
