@@ -3,10 +3,15 @@
 //
 //   wb_fluid plate [--dim 3|2] [--n 10] [--re 1e5] [--t-end 40] [--t-avg 15]
 //                  [--thickness 0.0254] [--les vreman|wale|none] [--advection central|quick]
+//                  [--ti 0.01] [--tl 0.5] [--kick 0.1] [--iterations 3] [--spacing 1]
+//                  [--kernel roma|peskin]
 //                  [--length 14] [--height 7] [--width 7] [--steps K] --out DIR
 //
 // L = W = 1 m, U = 1 m/s, nu = U L / Re, the plate normal along +X (the wind), centred at the
 // origin; box x in [-4, length - 4] L, y in [-height/2, height/2] L, z likewise with width.
+// Inflow: U plus synthetic turbulence of intensity ti and integral scale tl L (f3's
+// random-Fourier-mode generator); ti = 0 gives a uniform inflow, and then the mirror-symmetric
+// set-up keeps a symmetric, non-shedding wake (low drag).
 // Reference: Cd 1.17-1.18 (Hoerner 1965, thin square plate, high Re; fluid-benchmarks.md C.5);
 // OpenFOAM coarse URANS on the same problem 1.31 (fluid-benchmarks.md B.5). 2D strip: Cd about
 // 1.9-2.0 in experiment, 2D simulations overpredict (2.4-2.9, Najjar & Vanka 1995).
@@ -14,7 +19,10 @@
 // plate_forces.png, forces.csv.
 #include "ibm_cases_common.h"
 
+#include "windborne/fluid/inflow_turbulence.h"
 #include "windborne/fluid/les.h"
+
+#include <memory>
 
 using namespace wb::fluid;
 namespace ic = wb::fluid_cases::ibm;
@@ -46,6 +54,23 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	}
 	def.grid.origin_F = {-4.0 * L, -0.5 * height * L, dim == 3 ? -0.5 * width * L : 0.0};
 	ic::tunnelBoundaries(def, U);
+	// inflow turbulence (the seed: 1 % intensity); it also breaks the mirror symmetry of the set-up,
+	// which the discretisation otherwise keeps to round-off (a symmetric, non-shedding wake).
+	// The seed's 0.02 L integral scale is below the grid: default 0.5 L, modes down to 3 dx.
+	const double ti = opts.extraDouble("ti", 0.01);
+	std::shared_ptr<InflowTurbulence> turbulence;
+	if (ti > 0.0)
+	{
+		InflowTurbulenceDef td;
+		td.mean_velocity_W = {U, 0.0, 0.0};
+		td.intensity = ti;
+		td.length_scale = ic::positiveOption(opts, "tl", 0.5) * L;
+		td.min_wavelength = 3.0 * L / n;
+		td.base_modes = 32;
+		td.seed = 2012;
+		turbulence = std::make_shared<InflowTurbulence>(td);
+		def.bc[0].inflow_plane = InflowTurbulence::planeFunction(turbulence, def.grid.origin_F.x);
+	}
 	def.nu = U * L / re;
 	def.rho = 1.0;
 	def.threads = opts.threads;
@@ -79,9 +104,34 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	ic::Stopwatch clock;
 	long steps = 0;
 	double slipMax = 0.0;
+	// start-up kick: the plate pitches about +Z to kick angle 0.1 rad (w = kick rad/s for 1 s) and
+	// back, then stays exactly normal to the flow; it breaks the mirror symmetry that the
+	// discretisation keeps otherwise (--kick 0 disables it)
+	const double kick = opts.extraDouble("kick", 0.1);
+	const Eigen::Matrix3d R0 = body.state.R_WB;
+	int phase = kick != 0.0 ? 0 : 2;
+	if (phase == 0)
+	{
+		RigidState s0 = ibm.state(id);
+		s0.w_WB = Eigen::Vector3d(0.0, 0.0, kick);
+		ibm.updateBody(id, s0);
+	}
 	while (opts.steps >= 0 ? steps < opts.steps : solver.time() < tEnd)
 	{
-		solver.step(opts.dt);
+		const double tk[2] = {1.0 * L / U, 2.0 * L / U};
+		if (phase < 2 && solver.time() >= tk[phase] - 1e-12)
+		{
+			RigidState sk = ibm.state(id);
+			sk.w_WB = Eigen::Vector3d(0.0, 0.0, phase == 0 ? -kick : 0.0);
+			if (phase == 1)
+				sk.R_WB = R0;
+			ibm.updateBody(id, sk);
+			++phase;
+		}
+		double dt = opts.dt > 0.0 ? opts.dt : solver.adaptiveDt();
+		if (phase < 2 && solver.time() + dt > tk[phase])
+			dt = tk[phase] - solver.time();
+		solver.step(dt);
 		++steps;
 		const BodyLoads& Ld = ibm.loads(id);
 		t.push_back(solver.time());
@@ -123,6 +173,7 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	result.set("re", re);
 	result.set("l_over_dx", double(n));
 	result.set("les", sgsModelName(les.model));
+	result.set("inflow_intensity", ti);
 	result.set("advection", adv);
 	result.set("markers", double(ibm.markers(id).size()));
 	result.set("slip_after_forcing_max", slipMax);
