@@ -567,7 +567,7 @@ void Solver::measureState(double& sigmaOut, double& nutOut, bool& badOut) const
 				const double av = std::max(std::fabs(V[c]), std::fabs(V[c + sy]));
 				const double aw = threeD ? std::max(std::fabs(W[c]), std::fabs(W[c + sz])) : 0.0;
 				const double s = au * idx + av * idy + aw * idz;
-				if (!(au <= lim && av <= lim && aw <= lim && std::isfinite(N[c])))
+				if (!(au <= lim && av <= lim && aw <= lim && N[c] >= 0.0 && std::isfinite(N[c])))
 					bad = 1;
 				sigma = std::max(sigma, s);
 				nut = std::max(nut, N[c]);
@@ -599,12 +599,14 @@ void Solver::scanState(const char* when)
 					{
 						const int cc = threeD ? cpt : (cpt == 2 ? 3 : cpt);
 						const double val = cc == 3 ? m_nuT(i, j, k) : (*comps[cc])(i, j, k);
-						const bool isBad = cc == 3 ? !std::isfinite(val) : !(std::fabs(val) <= lim);
+						const bool isBad = cc == 3 ? !(std::isfinite(val) && val >= 0.0) : !(std::fabs(val) <= lim);
 						if (!isBad)
 							continue;
 						std::ostringstream os;
 						os << "fluid solver stopped " << when << ": " << (cc == 3 ? "nu_t" : names[cc]) << " = " << val
-						   << (std::isfinite(val) ? " m/s exceeds the blow-up limit " + fmt(lim) + " m/s" : " is not finite")
+						   << (!std::isfinite(val) ? " is not finite"
+						       : cc == 3 ? " m^2/s is negative (the eddy-viscosity hook must return nu_t >= 0)"
+						                 : " m/s exceeds the blow-up limit " + fmt(lim) + " m/s")
 						   << " at cell (" << i << ", " << j << ", " << k << "), frame position ("
 						   << fmt(g.xc(i)) << ", " << fmt(g.yc(j)) << ", " << fmt(g.zc(k)) << ") m, step " << m_step
 						   << ", t = " << fmt(m_time) << " s";

@@ -441,6 +441,13 @@ TEST(Guard, NanWhileSteppingNamesWhereAndWhen)
 	bl.v()(1, 1, 0) = 11.0;
 	msg = errorOf([&] { bl.step(1e-4); });
 	EXPECT_NE(msg.find("exceeds the blow-up limit 10 m/s"), std::string::npos) << msg;
+	// a negative eddy viscosity from a subgrid hook stops the run too
+	Solver nn(makeDef(2, 8, 1.0, BcType::Periodic));
+	nn.u()(1, 1, 0) = 0.1;
+	nn.setEddyViscosity([](const Solver&, const StageInfo&, Field& nut) { nut(4, 5, 0) = -1e-3; });
+	msg = errorOf([&] { nn.step(1e-3); });
+	EXPECT_NE(msg.find("nu_t = -0.001 m^2/s is negative"), std::string::npos) << msg;
+	EXPECT_NE(msg.find("cell (4, 5, 0)"), std::string::npos) << msg;
 }
 
 // Impossible grids, BCs and parameters are errors that name the parameter, the value and the range.

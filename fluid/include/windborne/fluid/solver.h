@@ -261,6 +261,8 @@ public:
 	void saveCheckpoint(const std::string& path) const;
 	// Load a checkpoint written by a solver with the same SolverDef grid; calls the load() of
 	// every registered CheckpointHook whose name is in the file (InputError for a missing one).
+	// Callbacks (hooks, inflow planes, a FrameMotionFn) are code, not state: set them on the new
+	// solver as in the original run; the constant-acceleration frame motion is restored.
 	void loadCheckpoint(const std::string& path);
 
 	struct Impl;  // private implementation (FFT plans, work arrays)
