@@ -40,6 +40,10 @@ Solver::Solver(const SolverDef& def) : m_def(def), m_grid(def.grid), m_impl(std:
 		bad("cfl = " + num(def.cfl) + " is out of range: must be in (0, cfl_max = " + num(def.cfl_max) + "]");
 	if (!(std::isfinite(def.viscous_number) && def.viscous_number > 0.0 && def.viscous_number <= kViscousLimit))
 		bad("viscous_number = " + num(def.viscous_number) + " is out of range: must be in (0, 0.4125]");
+	for (const Vec3* v : {&def.frame.velocity_W, &def.frame.acceleration_W, &def.frame_position_W})
+		if (!(std::isfinite(v->x) && std::isfinite(v->y) && std::isfinite(v->z)))
+			bad("frame: velocity_W, acceleration_W and frame_position_W must be finite (m/s, m/s^2, m); got ("
+				+ num(v->x) + ", " + num(v->y) + ", " + num(v->z) + ")");
 	if (!(def.dt_max > 0.0))
 		bad("dt_max = " + num(def.dt_max) + " s is out of range: must be > 0 s");
 	if (def.threads < 0)
@@ -214,6 +218,9 @@ void Solver::addCheckpointHook(CheckpointHook hook)
 
 void Solver::setFrameMotion(const FrameMotion& motion)
 {
+	for (const Vec3* v : {&motion.velocity_W, &motion.acceleration_W})
+		if (!(std::isfinite(v->x) && std::isfinite(v->y) && std::isfinite(v->z)))
+			throw InputError("setFrameMotion: velocity_W and acceleration_W must be finite (m/s, m/s^2)");
 	m_frameFn = nullptr;
 	m_frameConst = motion;
 	m_frameT0 = m_time;

@@ -491,6 +491,9 @@ TEST(Input, BadGridsAndParametersAreClearErrors)
 	e = d;
 	e.checkpoint_every = 10;
 	expectError(e, "checkpoint_path is empty");
+	e = d;
+	e.frame.velocity_W.y = std::nan("");
+	expectError(e, "frame: velocity_W, acceleration_W and frame_position_W must be finite");
 	// 2D ignores nz
 	SolverDef two = makeDef(2, 8, 1.0, BcType::Wall);
 	two.grid.nz = 0;

@@ -140,7 +140,7 @@ struct SolverDef
 	bool implicit_viscosity = false;
 	double cfl = 0.5;     // adaptive dt: Courant number dt * max(|u|/dx + |v|/dy + |w|/dz), (0, cfl_max]
 	double viscous_number = 0.3;  // adaptive dt: dt * max(nu + nu_t) * (1/dx^2 + 1/dy^2 + 1/dz^2),
-	                              // in (0, 0.4125]
+	                              // in (0, 0.4125]; with implicit_viscosity only nu_t counts
 	double cfl_max = 1.7320508075688772;  // stability limit of RK3 + central advection (sqrt 3);
 	                                      // a fixed dt above it (or above the viscous limit
 	                                      // 0.4125 = 1.65/4, as CaNS) is an InputError
