@@ -205,7 +205,7 @@ void Solver::fillVelocityGhosts(double t)
 				const double* bt = cAx == t1 ? I.bt1[f].data() : I.bt2[f].data();
 				const double uw = comp(bd.wall_velocity_W, cAx) - comp(V, cAx);
 				const int na = L.na;
-#pragma omp parallel for collapse(2) schedule(static) if ((L.c1 - L.c0) * (L.b1 - L.b0) > 16384)
+#pragma omp parallel for collapse(2) schedule(static) if (m_impl->parallel && (L.c1 - L.c0) * (L.b1 - L.b0) >= 4096)
 				for (int oc = L.c0; oc < L.c1; ++oc)
 					for (int ob = L.b0; ob < L.b1; ++ob)
 					{
@@ -271,7 +271,7 @@ void Solver::fillScalarGhosts(Field& fld)
 		const AxisLoop L = axisLoop(g, a);
 		const bool per = m_impl->periodic[a];
 		const int na = L.na;
-#pragma omp parallel for collapse(2) schedule(static) if ((L.c1 - L.c0) * (L.b1 - L.b0) > 16384)
+#pragma omp parallel for collapse(2) schedule(static) if (m_impl->parallel && (L.c1 - L.c0) * (L.b1 - L.b0) >= 4096)
 		for (int oc = L.c0; oc < L.c1; ++oc)
 			for (int ob = L.b0; ob < L.b1; ++ob)
 			{
