@@ -604,3 +604,38 @@ TEST(Checkpoint, RestartBitForBitThreaded)
 	EXPECT_EQ(c->time(), a->time());
 	std::remove(path.c_str());
 }
+
+// Inflow and outflow on other axes and sides: a uniform stream entering through ZMax (towards -z)
+// and leaving through ZMin, with a tangential inflow component and free slip / periodic sides,
+// stays uniform to round-off (the outflow's convective update and mass correction see it too).
+TEST(Outflow, UniformStreamAlongMinusZ)
+{
+	SolverDef d = makeDef(3, 8, 1.0, BcType::FreeSlip);
+	d.grid.nz = 12;
+	d.grid.lz = 1.5;
+	d.nu = 1e-3;
+	d.bc[0].type = d.bc[1].type = BcType::Periodic;
+	d.bc[5].type = BcType::Inflow;
+	d.bc[5].inflow_velocity_W = {0.3, 0.0, -1.2};
+	d.bc[4].type = BcType::Outflow;
+	Solver s(d);
+	const Grid& g = s.grid();
+	for (int k = -2; k < g.nz + 2; ++k)
+		for (int j = -2; j < g.ny + 2; ++j)
+			for (int i = -2; i < g.nx + 2; ++i)
+			{
+				s.u()(i, j, k) = 0.3;
+				s.w()(i, j, k) = -1.2;
+			}
+	s.applyBoundaryConditions(0.0);
+	for (int n = 0; n < 20; ++n)
+		s.step();
+	double e = 0.0;
+	for (int k = 0; k <= g.nz; ++k)
+		for (int j = 0; j < g.ny; ++j)
+			for (int i = 0; i < g.nx; ++i)
+				e = std::max({e, std::fabs(s.u()(i, j, k < g.nz ? k : g.nz - 1) - 0.3), std::fabs(s.v()(i, j, k < g.nz ? k : 0)),
+					std::fabs(s.w()(i, j, k) + 1.2)});
+	EXPECT_LT(e, 1e-13);
+	EXPECT_GT(s.time(), 0.1);
+}
