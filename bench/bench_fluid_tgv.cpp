@@ -3,20 +3,24 @@
 // anchors measured on this machine class, the OpenMP speed-up 1 -> 2 threads, and the
 // time-to-solution to t = 10 (L/V0) against CaNS doing the same number of steps.
 //
-//   bench_fluid_tgv [--n 128] [--steps 5] [--repeats 3] [--full] [--out DIR]
+//   bench_fluid_tgv [--n 128] [--steps 5] [--repeats 3] [--full] [--out DIR] [--no-timing]
+//                   [--les none|vreman|wale] [--advection central|quick] [--full-threads 2]
 //
 // Each thread count is timed as the fastest of --repeats blocks of --steps fixed-dt steps.
 //
-// --full additionally runs to t = 10 on 2 threads with the adaptive dt (CFL 0.5) and reports the
-// peak dissipation rate -dE/dt against the literature value (0.0127-0.013 near t = 9), the
-// measured time-to-solution and the CaNS estimate for the same steps; with --out it writes
-// DIR/tgv3d_energy.csv (t, E, -dE/dt, resolved 2 nu <S:S>).
+// --full additionally runs to t = 10 on --full-threads threads with the adaptive dt (CFL 0.5),
+// optionally with a subgrid model or QUICK advection, and reports the peak dissipation rate
+// -dE/dt against the literature value (0.0127-0.013 near t = 9), the measured time-to-solution and
+// the CaNS estimate for the same steps; with --out it writes
+// DIR/tgv3d_<n>_<advection>_<les>.csv (t, E, -dE/dt, resolved 2 nu <S:S>). With an LES model
+// -dE/dt includes the subgrid dissipation; the last column is the resolved molecular part only.
 //
 // Anchors (../shared/reference/fluid-benchmarks.md, section A.3, "measured here" on the same
 // 2-core AMD EPYC VM): CaNS git 245a233, 3D TGV Re 1600 at 128^3, double precision, -O3, RK3 with
 // 3 FFT Poisson solves per step: 1.42 s/step = 678 ns/cell/step on 1 core, 0.72-0.79 s/step =
 // ~350 ns/cell/step on 2 MPI ranks.
 #include "windborne/fluid/io.h"
+#include "windborne/fluid/les.h"
 #include "windborne/fluid/solver.h"
 
 #include <algorithm>
@@ -57,7 +61,7 @@ std::string loadAverage()
 	return a + " " + b + " " + c;
 }
 
-SolverDef tgvDef(int n, int threads)
+SolverDef tgvDef(int n, int threads, Advection adv = Advection::Central)
 {
 	SolverDef d;
 	d.grid.dim = 3;
@@ -68,6 +72,7 @@ SolverDef tgvDef(int n, int threads)
 	d.nu = 1.0 / 1600.0;  // V0 = 1, L = 1, Re = 1600
 	d.cfl = 0.5;
 	d.threads = threads;
+	d.advection = adv;
 	return d;
 }
 
@@ -94,10 +99,16 @@ struct Timing
 
 // the fastest of `repeats` blocks of `steps` steps (the machine is shared: the minimum is the
 // least disturbed estimate)
-Timing timeSteps(int n, int threads, int steps, int repeats)
+Timing timeSteps(int n, int threads, int steps, int repeats, SgsModel model = SgsModel::None)
 {
 	Solver s(tgvDef(n, threads));  // FFTW planning happens here, untimed
 	setTgv(s);
+	if (model != SgsModel::None)
+	{
+		LesDef les;
+		les.model = model;
+		attachLes(s, les);
+	}
 	const double dt = s.adaptiveDt();
 	s.step(dt);  // warm-up (first touch, caches)
 	double best = 1e300;
@@ -120,8 +131,9 @@ int main(int argc, char** argv)
 {
 	std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress is visible when piped to a file
 	int n = 128, steps = 5, repeats = 3;
-	bool full = false;
-	std::string out;
+	bool full = false, timing = true;
+	std::string out, lesName = "none", advName = "central";
+	int fullThreads = 2;
 	for (int a = 1; a < argc; ++a)
 	{
 		const std::string arg = argv[a];
@@ -135,11 +147,33 @@ int main(int argc, char** argv)
 			full = true;
 		else if (arg == "--out" && a + 1 < argc)
 			out = argv[++a];
+		else if (arg == "--les" && a + 1 < argc)
+			lesName = argv[++a];
+		else if (arg == "--advection" && a + 1 < argc)
+			advName = argv[++a];
+		else if (arg == "--full-threads" && a + 1 < argc)
+			fullThreads = std::atoi(argv[++a]);
+		else if (arg == "--no-timing")
+			timing = false;
 		else
 		{
-			std::fprintf(stderr, "usage: bench_fluid_tgv [--n N] [--steps K] [--repeats R] [--full] [--out DIR]\n");
+			std::fprintf(stderr, "usage: bench_fluid_tgv [--n N] [--steps K] [--repeats R] [--full] [--out DIR]\n"
+				"       [--les none|vreman|wale] [--advection central|quick] [--full-threads T] [--no-timing]\n");
 			return 2;
 		}
+	}
+	if (advName != "central" && advName != "quick")
+	{
+		std::fprintf(stderr, "--advection = %s must be central or quick\n", advName.c_str());
+		return 2;
+	}
+	const Advection adv = advName == "quick" ? Advection::Quick : Advection::Central;
+	LesDef les;
+	les.model = sgsModelFromName(lesName);  // InputError names the accepted models
+	if (fullThreads < 1 || fullThreads > 2)
+	{
+		std::fprintf(stderr, "--full-threads = %d must be 1 or 2\n", fullThreads);
+		return 2;
 	}
 	if (n < 8 || steps < 1 || repeats < 1)
 	{
@@ -149,30 +183,45 @@ int main(int argc, char** argv)
 	const double cells = double(n) * n * n;
 	std::printf("bench_fluid_tgv: 3D Taylor-Green, Re 1600, %d^3 = %.0f cells, full RK3 step (3 FFT Poisson solves)\n", n, cells);
 	std::printf("load average before: %s (2 cores shared; other jobs inflate our times)\n", loadAverage().c_str());
-	const Timing t1 = timeSteps(n, 1, steps, repeats);
-	const Timing t2 = timeSteps(n, 2, steps, repeats);
-	std::printf("\n%-22s %10s %14s %14s %16s %14s\n", "run", "s/step", "ns/cell/step", "CPU s/step", "CaNS ns/c/s", "CaNS / ours");
-	std::printf("%-22s %10.4f %14.1f %14.4f %16.1f %14.2f\n", "windborne 1 thread", t1.secondsPerStep, t1.nsPerCellStep, t1.cpuPerStep, kCansNs1, kCansNs1 / t1.nsPerCellStep);
-	std::printf("%-22s %10.4f %14.1f %14.4f %16.1f %14.2f\n", "windborne 2 threads", t2.secondsPerStep, t2.nsPerCellStep, t2.cpuPerStep, kCansNs2, kCansNs2 / t2.nsPerCellStep);
-	std::printf("(wall times: fastest block; CPU s/step: all threads, mean over the blocks; a CPU/wall ratio\n"
-	            " well below the thread count means the threads were waiting for cores)\n");
-	std::printf("OpenMP speed-up 1 -> 2 threads: %.2f (target >= 1.7)\n", t1.secondsPerStep / t2.secondsPerStep);
-	if (n != 128)
-		std::printf("note: the CaNS anchors are for 128^3; at %d^3 the ratios compare different sizes\n", n);
-
-	// time-to-solution to t = 10 at the initial CFL-limited dt (an upper bound on the steps: the
-	// velocity only decays); CaNS is charged the same number of steps at its measured cost
 	const double tEnd = 10.0;
-	const double nSteps = std::ceil(tEnd / t2.dt);
-	const double ours = nSteps * t2.secondsPerStep, cans = nSteps * kCansNs2 * 1e-9 * cells;
-	std::printf("\ntime-to-solution to t = %.0f with dt = %.5f (CFL 0.5 at t = 0): %.0f steps\n", tEnd, t2.dt, nSteps);
-	std::printf("  windborne 2 threads %.0f s, CaNS 2 ranks (same steps, 350 ns/cell/step) %.0f s, ratio CaNS/ours %.2f\n", ours, cans, cans / ours);
+	if (timing)
+	{
+		const Timing t1 = timeSteps(n, 1, steps, repeats);
+		const Timing t2 = timeSteps(n, 2, steps, repeats);
+		std::printf("\n%-22s %10s %14s %14s %16s %14s\n", "run", "s/step", "ns/cell/step", "CPU s/step", "CaNS ns/c/s", "CaNS / ours");
+		std::printf("%-22s %10.4f %14.1f %14.4f %16.1f %14.2f\n", "windborne 1 thread", t1.secondsPerStep, t1.nsPerCellStep, t1.cpuPerStep, kCansNs1, kCansNs1 / t1.nsPerCellStep);
+		std::printf("%-22s %10.4f %14.1f %14.4f %16.1f %14.2f\n", "windborne 2 threads", t2.secondsPerStep, t2.nsPerCellStep, t2.cpuPerStep, kCansNs2, kCansNs2 / t2.nsPerCellStep);
+		std::printf("(wall times: fastest block; CPU s/step: all threads, mean over the blocks; a CPU/wall ratio\n"
+		            " well below the thread count means the threads were waiting for cores)\n");
+		std::printf("OpenMP speed-up 1 -> 2 threads: %.2f (target >= 1.7)\n", t1.secondsPerStep / t2.secondsPerStep);
+		// cost of the subgrid models (hook + variable-viscosity viscous term), 1 thread
+		const Timing tv = timeSteps(n, 1, steps, repeats, SgsModel::Vreman);
+		const Timing tw = timeSteps(n, 1, steps, repeats, SgsModel::Wale);
+		std::printf("1 thread with LES: Vreman %.1f ns/cell/step (x%.2f of no model), WALE %.1f (x%.2f); CPU s/step %.4f, %.4f\n",
+			tv.nsPerCellStep, tv.secondsPerStep / t1.secondsPerStep, tw.nsPerCellStep, tw.secondsPerStep / t1.secondsPerStep,
+			tv.cpuPerStep, tw.cpuPerStep);
+		if (n != 128)
+			std::printf("note: the CaNS anchors are for 128^3; at %d^3 the ratios compare different sizes\n", n);
+
+		// time-to-solution to t = 10 at the initial CFL-limited dt (the full run's adaptive dt
+		// takes more steps: the Courant sum grows as the vortex stretches); CaNS is charged the
+		// same number of steps at its measured cost
+		const double nSteps = std::ceil(tEnd / t2.dt);
+		const double ours = nSteps * t2.secondsPerStep, cans = nSteps * kCansNs2 * 1e-9 * cells;
+		std::printf("\ntime-to-solution to t = %.0f with dt = %.5f (CFL 0.5 at t = 0): %.0f steps\n", tEnd, t2.dt, nSteps);
+		std::printf("  windborne 2 threads %.0f s, CaNS 2 ranks (same steps, 350 ns/cell/step) %.0f s, ratio CaNS/ours %.2f\n", ours, cans, cans / ours);
+		std::printf("  windborne 1 thread %.0f s, CaNS 1 core (same steps, 678 ns/cell/step) %.0f s, ratio CaNS/ours %.2f\n",
+			nSteps * t1.secondsPerStep, nSteps * kCansNs1 * 1e-9 * cells, kCansNs1 * 1e-9 * cells / t1.secondsPerStep);
+	}
 
 	if (full)
 	{
-		std::printf("\nfull run to t = %.0f on 2 threads, adaptive dt (CFL 0.5) ...\n", tEnd);
-		Solver s(tgvDef(n, 2));
+		std::printf("\nfull run to t = %.0f on %d thread(s), adaptive dt (CFL 0.5), advection %s, LES %s ...\n",
+			tEnd, fullThreads, advName.c_str(), lesName.c_str());
+		Solver s(tgvDef(n, fullThreads, adv));
 		setTgv(s);
+		if (les.model != SgsModel::None)
+			attachLes(s, les);
 		std::vector<std::vector<double>> rows;
 		double tPrev = 0.0, ePrev = s.kineticEnergy();
 		rows.push_back({0.0, ePrev, std::nan(""), s.dissipation()});
@@ -202,7 +251,7 @@ int main(int argc, char** argv)
 		}
 		const double wall = now() - w0;
 		const double nsCell = 1e9 * wall / (cells * double(s.stepCount()));
-		std::printf("  %lld steps, wall %.1f s, %.1f ns/cell/step (2 threads)\n", (long long)s.stepCount(), wall, nsCell);
+		std::printf("  %lld steps, wall %.1f s, %.1f ns/cell/step (%d thread(s))\n", (long long)s.stepCount(), wall, nsCell, fullThreads);
 		std::printf("  peak -dE/dt = %.5f at t = %.2f; peak 2 nu <S:S> = %.5f at t = %.2f\n", peak, tPeak, peakRes, tPeakRes);
 		std::printf("  literature (Brachet et al. 1983, van Rees et al. 2011; fluid-benchmarks.md C.1): 0.0127-0.013 near t = 9\n");
 		std::printf("  error of the peak -dE/dt vs 0.0127: %+.1f %%, vs 0.013: %+.1f %%\n", 100.0 * (peak / 0.0127 - 1.0), 100.0 * (peak / 0.013 - 1.0));
@@ -211,8 +260,9 @@ int main(int argc, char** argv)
 			kCansNs2 * 1e-9 * cells * double(s.stepCount()) / wall);
 		if (!out.empty())
 		{
-			writeCsv(out + "/tgv3d_energy.csv", {"t", "E", "minus_dEdt", "eps_resolved"}, rows);
-			std::printf("  wrote %s/tgv3d_energy.csv\n", out.c_str());
+			const std::string file = out + "/tgv3d_" + std::to_string(n) + "_" + advName + "_" + lesName + ".csv";
+			writeCsv(file, {"t", "E", "minus_dEdt", "eps_resolved"}, rows);
+			std::printf("  wrote %s\n", file.c_str());
 		}
 	}
 	std::printf("\nload average after: %s\n", loadAverage().c_str());

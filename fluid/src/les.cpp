@@ -99,11 +99,13 @@ double waleViscosity(const Gradient3& g, double delta, double cw)
 			ss += s * s;
 		}
 	}
-	const double den = std::pow(ss, 2.5) + std::pow(sdsd, 1.25);
+	// the powers by square roots (std::pow costs ~5x more in this hot loop)
+	const double rs = std::sqrt(sdsd);
+	const double den = ss * ss * std::sqrt(ss) + sdsd * std::sqrt(rs);
 	if (!(den > 0.0))
 		return 0.0;
 	// Nicoud & Ducros (1999) Eq. 13
-	return cw * cw * delta * delta * std::pow(sdsd, 1.5) / den;
+	return cw * cw * delta * delta * sdsd * rs / den;
 }
 
 Gradient3 cellGradient(const Grid& grid, const Field& u, const Field& v, const Field& w,
