@@ -21,15 +21,18 @@ constexpr int kGyroFlags = BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROS
                            BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY;
 // ANGULAR_MOTION_THRESHOLD of btTransformUtil.h: beyond it the orientation update is distorted
 constexpr double kRotationLimit = 0.25 * SIMD_PI;
+// the guard compares |w|^2 dt^2 with its square (no square root per body)
+constexpr double kRotationLimit2 = kRotationLimit * kRotationLimit;
 
 struct AeroPlugin::Entry {
 	btRigidBody* body = nullptr;
 	PlateGeometry geometry;
 	ForceModel* model = nullptr;
 	int id = 0;
-	AeroLoad load;
+	mutable AeroLoad load;               // copy of *applied made by lastLoad() (a stable reference)
+	const AeroLoad* applied = nullptr;   // load of the last substep, in its group's loads
 	ImpactRecord impact;
-	BodyState start;         // state at the start of the current substep
+	const BodyState* start = nullptr;    // state at the start of the current substep, in its group
 	bool haveStart = false;
 	// what the body had before the plugin took it over (restored by removeBody)
 	int savedFlags = 0;
@@ -93,11 +96,17 @@ btVector3 rk4TorqueFree(const btVector3& w0, const btVector3& I, const btVector3
 	return w0 + (k1 + 2.0 * k2 + 2.0 * k3 + k4) * (h / 6.0);
 }
 
+// the guard's test |w| dt < pi/4, squared (no square root; the same test on every path)
+bool rotationOk(const btVector3& w_W, double dt2)
+{
+	return w_W.length2() * dt2 < kRotationLimit2;
+}
+
 void checkRotation(int index, double t, const btVector3& w_W, double dt, const char* when)
 {
-	const double wn = w_W.length();
-	if (!(wn * dt < kRotationLimit))
+	if (!rotationOk(w_W, dt * dt))
 	{
+		const double wn = w_W.length();
 		std::ostringstream s;
 		s.precision(10);
 		s << "rotation guard (" << when << "): |w_WP| = " << wn << " rad/s with dt = " << dt
@@ -105,6 +114,65 @@ void checkRotation(int index, double t, const btVector3& w_W, double dt, const c
 		  << " rad (Bullet's ANGULAR_MOTION_THRESHOLD distorts larger rotations); reduce dt";
 		simulationFail(index, t, s.str());
 	}
+}
+
+// one cheap finiteness test: the sum of finite numbers is finite unless it overflows, so a
+// non-finite sum sends the caller to the exact per-component checks (which then name the culprit
+// or find none)
+double sum(const btVector3& v)
+{
+	return v.x() + v.y() + v.z();
+}
+
+double sum(const btMatrix3x3& m)
+{
+	return sum(m.getRow(0)) + sum(m.getRow(1)) + sum(m.getRow(2));
+}
+
+// The bodies are scattered on the heap: fetch the cache lines of the body `ahead` iterations
+// away, so that its fields are in cache when the loop reaches it (a hint: no effect on results).
+constexpr std::size_t kPrefetchAhead = 8;
+
+void prefetchRange(const void* begin, const void* end)
+{
+	for (const char* p = static_cast<const char*>(begin); p < static_cast<const char*>(end); p += 64)
+		__builtin_prefetch(p);
+	__builtin_prefetch(static_cast<const char*>(end) - 1);
+}
+
+// what the state gather reads: the transform and the velocities
+void prefetchState(const btRigidBody* b)
+{
+	const btTransform& X = b->getCenterOfMassTransform();
+	prefetchRange(&X, &X + 1);
+	prefetchRange(&b->getLinearVelocity(), &b->getAngularVelocity() + 1);
+}
+
+// what the impulse loop reads and writes: inertia, velocities, factors, inverse mass
+void prefetchImpulse(const btRigidBody* b)
+{
+	prefetchRange(&b->getInvInertiaTensorWorld(), &b->getInvInertiaDiagLocal() + 1);
+	__builtin_prefetch(&b->getAngularFactor());
+}
+
+// +0 (not -0)
+bool plusZero(double x)
+{
+	return x == 0 && !std::signbit(x);
+}
+
+// True when the RK4 torque-free update followed by the angular-factor filter would give back
+// exactly (bit for bit) the angular velocity the body has: either w_WP = (+0, +0, +0), or
+// w_WP = (+0, +0, w_z) with the body's z axis exactly the world Z axis (the planar bodies of the
+// 3DOF models). Then w_P has zero x and y, w x I w is exactly zero, every RK4 stage is zero, and
+// w_W + (w_W' - w_W) * factor rounds back to w_W (a -0 in w_z would turn into +0: not skipped).
+bool rk4IsIdentity(const BodyState& s)
+{
+	const btVector3& w = s.w_WP;
+	if (!plusZero(w.x()) || !plusZero(w.y())) return false;
+	if (w.z() == 0) return !std::signbit(w.z());
+	const btMatrix3x3& R = s.R_WP;
+	return R[0][2] == 0 && R[1][2] == 0 && R[2][0] == 0 && R[2][1] == 0 && R[2][2] == 1;
 }
 
 // installed plugins by world: the pre-tick callback does not trust the shared user-info pointer
@@ -194,6 +262,7 @@ int AeroPlugin::addBody(btRigidBody* body, const PlateGeometry& geometry, ForceM
 	m_entries.push_back(e);
 	m_byBody[body] = e;
 	++m_pendingImpacts;
+	m_groupsDirty = true;
 	return int(m_entries.size()) - 1;
 }
 
@@ -216,6 +285,9 @@ void AeroPlugin::removeBody(btRigidBody* body)
 		if (!e->impact.happened) --m_pendingImpacts;
 		delete e;
 		m_entries.erase(m_entries.begin() + std::ptrdiff_t(i));
+		// the group arrays stay as they are (other entries' start pointers stay valid) until the
+		// next substep rebuilds them
+		m_groupsDirty = true;
 		return;
 	}
 	throw InputError("body is not registered with this AeroPlugin (removeBody)");
@@ -271,6 +343,81 @@ void AeroPlugin::preTick(btDynamicsWorld* world, btScalar dt)
 	self->applyAerodynamics(dt);
 }
 
+void AeroPlugin::rebuildGroups()
+{
+	// one group per model in order of first registration; members in registration order
+	m_groups.clear();
+	for (std::size_t i = 0; i < m_entries.size(); ++i)
+	{
+		Entry* e = m_entries[i];
+		Group* g = nullptr;
+		for (Group& h : m_groups)
+			if (h.model == e->model)
+			{
+				g = &h;
+				break;
+			}
+		if (g == nullptr)
+		{
+			m_groups.emplace_back();
+			g = &m_groups.back();
+			g->model = e->model;
+		}
+		AeroBody b;
+		b.geometry = e->geometry;
+		b.state.R_WP.setIdentity();  // the state is written at every substep
+		b.id = e->id;
+		g->bodies.push_back(b);
+		g->rigid.push_back(e->body);
+		g->entry.push_back(e);
+		g->index.push_back(i);
+	}
+	m_hot.assign(m_entries.size(), Hot{});
+	for (Group& g : m_groups)
+	{
+		g.loads.assign(g.bodies.size(), AeroLoad{});
+		for (std::size_t k = 0; k < g.bodies.size(); ++k)
+		{
+			Entry* e = g.entry[k];
+			e->start = &g.bodies[k].state;
+			e->haveStart = true;  // written by the caller right after the rebuild
+			e->applied = &g.loads[k];
+			Hot& h = m_hot[g.index[k]];
+			h.body = e->body;
+			h.start = e->start;
+			h.load = e->applied;
+		}
+	}
+	m_groupsDirty = false;
+}
+
+void AeroPlugin::checkStartStates(double t0, double dt) const
+{
+	// the exact checks in registration order: the first culprit is named as precisely as ever
+	for (std::size_t i = 0; i < m_entries.size(); ++i)
+	{
+		const BodyState& s = *m_entries[i]->start;
+		if (!finite(s.x_WP)) simulationFail(int(i), t0, "x_WP = " + vec(s.x_WP) + " m is not finite");
+		if (!finite(s.R_WP)) simulationFail(int(i), t0, "R_WP is not finite");
+		if (!finite(s.v_WP)) simulationFail(int(i), t0, "v_WP = " + vec(s.v_WP) + " m/s is not finite");
+		if (!finite(s.w_WP)) simulationFail(int(i), t0, "w_WP = " + vec(s.w_WP) + " rad/s is not finite");
+		checkRotation(int(i), t0, s.w_WP, dt, "start of substep");
+	}
+}
+
+void AeroPlugin::checkLoads(const Group& g, double t0) const
+{
+	for (std::size_t k = 0; k < g.loads.size(); ++k)
+	{
+		const AeroLoad& L = g.loads[k];
+		const int j = int(g.index[k]);
+		if (!finite(L.F_W))
+			simulationFail(j, t0, "model '" + g.model->name() + "' returned F_W = " + vec(L.F_W) + " N, not finite");
+		if (!finite(L.M_W))
+			simulationFail(j, t0, "model '" + g.model->name() + "' returned M_W = " + vec(L.M_W) + " N m, not finite");
+	}
+}
+
 void AeroPlugin::applyAerodynamics(btScalar dt)
 {
 	if (!std::isfinite(dt) || !(dt > 0))
@@ -282,24 +429,32 @@ void AeroPlugin::applyAerodynamics(btScalar dt)
 	}
 	const double t0 = m_time;
 	m_substepStart = t0;
-	const std::size_t n = m_entries.size();
+	const double dt2 = double(dt) * double(dt);
+	if (m_groupsDirty) rebuildGroups();
 
-	// 1. the state at t(n), the start of the substep
-	for (std::size_t i = 0; i < n; ++i)
+	// 1. the state at t(n), the start of the substep, written straight into the model batches;
+	// one finiteness and rotation test per body, the exact checks only if one fails
+	bool ok = true;
+	for (Group& g : m_groups)
 	{
-		Entry& e = *m_entries[i];
-		const btTransform& X_WP = e.body->getCenterOfMassTransform();
-		e.start.x_WP = X_WP.getOrigin();
-		e.start.R_WP = X_WP.getBasis();
-		e.start.v_WP = e.body->getLinearVelocity();
-		e.start.w_WP = e.body->getAngularVelocity();
-		e.haveStart = true;
-		if (!finite(e.start.x_WP)) simulationFail(int(i), t0, "x_WP = " + vec(e.start.x_WP) + " m is not finite");
-		if (!finite(e.start.R_WP)) simulationFail(int(i), t0, "R_WP is not finite");
-		if (!finite(e.start.v_WP)) simulationFail(int(i), t0, "v_WP = " + vec(e.start.v_WP) + " m/s is not finite");
-		if (!finite(e.start.w_WP)) simulationFail(int(i), t0, "w_WP = " + vec(e.start.w_WP) + " rad/s is not finite");
-		checkRotation(int(i), t0, e.start.w_WP, dt, "start of substep");
+		AeroBody* ab = g.bodies.data();
+		btRigidBody* const* rb = g.rigid.data();
+		const std::size_t m = g.bodies.size();
+		for (std::size_t k = 0; k < m; ++k)
+		{
+			if (k + kPrefetchAhead < m) prefetchState(rb[k + kPrefetchAhead]);
+			const btRigidBody* b = rb[k];
+			BodyState& s = ab[k].state;
+			const btTransform& X_WP = b->getCenterOfMassTransform();
+			s.x_WP = X_WP.getOrigin();
+			s.R_WP = X_WP.getBasis();
+			s.v_WP = b->getLinearVelocity();
+			s.w_WP = b->getAngularVelocity();
+			const double all = sum(s.x_WP) + sum(s.R_WP) + sum(s.v_WP) + sum(s.w_WP);
+			ok = ok & std::isfinite(all) & rotationOk(s.w_WP, dt2);
+		}
 	}
+	if (!ok) checkStartStates(t0, dt);
 
 	// 2. loads, one computeLoads call per model with all its bodies
 	AeroContext ctx;
@@ -307,62 +462,62 @@ void AeroPlugin::applyAerodynamics(btScalar dt)
 	ctx.dt = dt;
 	ctx.air_density = m_def.air_density;
 	ctx.wind = m_def.wind;
-	m_done.assign(n, 0);
-	for (std::size_t i = 0; i < n; ++i)
+	for (Group& g : m_groups)
 	{
-		if (m_done[i]) continue;
-		ForceModel* model = m_entries[i]->model;
-		m_batch.clear();
-		m_batchIndex.clear();
-		for (std::size_t j = i; j < n; ++j)
+		const std::size_t m = g.bodies.size();
+		std::fill(g.loads.begin(), g.loads.end(), AeroLoad{});  // a model may leave a zero load unwritten
+		g.model->computeLoads(ctx, g.bodies.data(), g.loads.data(), m);
+		bool fine = true;
+		for (std::size_t k = 0; k < m; ++k)
 		{
-			if (m_done[j] || m_entries[j]->model != model) continue;
-			AeroBody b;
-			b.geometry = m_entries[j]->geometry;
-			b.state = m_entries[j]->start;
-			b.id = m_entries[j]->id;
-			m_batch.push_back(b);
-			m_batchIndex.push_back(j);
-			m_done[j] = 1;
+			const AeroLoad& L = g.loads[k];
+			fine = fine & std::isfinite(sum(L.F_W) + sum(L.M_W));
 		}
-		m_batchLoads.assign(m_batch.size(), AeroLoad{});
-		model->computeLoads(ctx, m_batch.data(), m_batchLoads.data(), m_batch.size());
-		for (std::size_t k = 0; k < m_batch.size(); ++k)
-		{
-			const std::size_t j = m_batchIndex[k];
-			const AeroLoad& L = m_batchLoads[k];
-			if (!finite(L.F_W))
-				simulationFail(int(j), t0, "model '" + model->name() + "' returned F_W = " + vec(L.F_W) + " N, not finite");
-			if (!finite(L.M_W))
-				simulationFail(int(j), t0, "model '" + model->name() + "' returned M_W = " + vec(L.M_W) + " N m, not finite");
-			m_entries[j]->load = L;
-		}
+		if (!fine) checkLoads(g, t0);
 	}
 
 	// 3. torque-free rotation (RK4 in the body frame), 4. the loads as impulses
+	const bool rk4 = m_def.gyroscopic == Gyroscopic::TorqueFreeRk4;
+	const std::size_t n = m_hot.size();
+	Hot* hot = m_hot.data();
 	for (std::size_t i = 0; i < n; ++i)
 	{
-		Entry& e = *m_entries[i];
-		btRigidBody* b = e.body;
-		if (m_def.gyroscopic == Gyroscopic::TorqueFreeRk4)
+		if (i + kPrefetchAhead < n) prefetchImpulse(hot[i + kPrefetchAhead].body);
+		Hot& h = hot[i];
+		btRigidBody* b = h.body;
+		const BodyState& s = *h.start;
+		if (rk4)
 		{
-			const btVector3 invI = b->getInvInertiaDiagLocal();
-			if (invI.x() > 0 && invI.y() > 0 && invI.z() > 0)
+			const btVector3& invI = b->getInvInertiaDiagLocal();
+			if (invI.x() > 0 && invI.y() > 0 && invI.z() > 0 && !rk4IsIdentity(s))
 			{
-				const btVector3 I = inertiaFromInverse(invI);
-				const btMatrix3x3& R_WP = e.start.R_WP;
-				const btVector3 w_P = R_WP.transpose() * e.start.w_WP;
-				const btVector3 w_W = R_WP * rk4TorqueFree(w_P, I, invI, dt);
+				// I from Bullet's inverse diagonal, recomputed whenever that diagonal changes (a
+				// user's setMassProps / updateInertiaTensor is detected, not assumed away)
+				if (!(invI.x() == h.invI.x() && invI.y() == h.invI.y() && invI.z() == h.invI.z()))
+				{
+					h.invI = invI;
+					h.I = inertiaFromInverse(invI);
+				}
+				// skipped only where the update is the identity bit for bit (see rk4IsIdentity)
+				const btMatrix3x3& R_WP = s.R_WP;
+				const btVector3 w_P = R_WP.transpose() * s.w_WP;
+				const btVector3 w_W = R_WP * rk4TorqueFree(w_P, h.I, h.invI, dt);
 				// the angular factor filters the change as it filters any torque
-				b->setAngularVelocity(e.start.w_WP + (w_W - e.start.w_WP) * b->getAngularFactor());
+				b->setAngularVelocity(s.w_WP + (w_W - s.w_WP) * b->getAngularFactor());
 			}
 		}
-		b->applyCentralImpulse(e.load.F_W * dt);
-		b->applyTorqueImpulse(e.load.M_W * dt);
-		if (!finite(b->getLinearVelocity()) || !finite(b->getAngularVelocity()))
-			simulationFail(int(i), t0, "velocity after the aerodynamic impulse is not finite: v_WP = " +
-			                             vec(b->getLinearVelocity()) + " m/s, w_WP = " + vec(b->getAngularVelocity()) + " rad/s");
-		checkRotation(int(i), t0, b->getAngularVelocity(), dt, "after the aerodynamic impulse");
+		const AeroLoad& L = *h.load;
+		b->applyCentralImpulse(L.F_W * dt);
+		b->applyTorqueImpulse(L.M_W * dt);
+		const btVector3& v = b->getLinearVelocity();
+		const btVector3& w = b->getAngularVelocity();
+		if (!(std::isfinite(sum(v) + sum(w)) & rotationOk(w, dt2)))
+		{
+			if (!finite(v) || !finite(w))
+				simulationFail(int(i), t0, "velocity after the aerodynamic impulse is not finite: v_WP = " + vec(v) +
+				                             " m/s, w_WP = " + vec(w) + " rad/s");
+			checkRotation(int(i), t0, w, dt, "after the aerodynamic impulse");
+		}
 	}
 	m_time = t0 + dt;
 }
@@ -401,7 +556,7 @@ void AeroPlugin::updateAction(btCollisionWorld* world, btScalar dt)
 				Entry* e = it->second;
 				const btRigidBody* b = e->body;
 				const BodyState s = e->haveStart
-				                        ? e->start
+				                        ? *e->start
 				                        : BodyState{b->getCenterOfMassPosition(), b->getCenterOfMassTransform().getBasis(),
 				                                    b->getLinearVelocity(), b->getAngularVelocity()};
 				const double m = 1.0 / b->getInvMass();
@@ -433,7 +588,8 @@ void AeroPlugin::debugDraw(btIDebugDraw* drawer)
 		const double L = e->geometry.length;
 		const double scale = L / (m * 9.81);
 		const btVector3 x = b->getCenterOfMassPosition();
-		const btVector3 tipF = x + e->load.F_W * scale;
+		const AeroLoad& load = e->applied ? *e->applied : e->load;
+		const btVector3 tipF = x + load.F_W * scale;
 		drawer->drawLine(x, tipF, btVector3(1, 0.2, 0.1));
 		const btVector3 d = tipF - x;
 		if (d.length() > 1e-12)
@@ -445,7 +601,7 @@ void AeroPlugin::debugDraw(btIDebugDraw* drawer)
 			drawer->drawLine(tipF, tipF - 0.25 * d + side, btVector3(1, 0.2, 0.1));
 			drawer->drawLine(tipF, tipF - 0.25 * d - side, btVector3(1, 0.2, 0.1));
 		}
-		drawer->drawLine(x, x + e->load.M_W * (scale / L), btVector3(0.1, 0.4, 1));
+		drawer->drawLine(x, x + load.M_W * (scale / L), btVector3(0.1, 0.4, 1));
 	}
 }
 
@@ -466,7 +622,9 @@ void requireIndex(int index, std::size_t n, const char* what)
 const AeroLoad& AeroPlugin::lastLoad(int index) const
 {
 	requireIndex(index, m_entries.size(), "lastLoad");
-	return m_entries[std::size_t(index)]->load;
+	const Entry* e = m_entries[std::size_t(index)];
+	if (e->applied) e->load = *e->applied;
+	return e->load;
 }
 
 const ImpactRecord& AeroPlugin::impact(int index) const

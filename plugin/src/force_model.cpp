@@ -7,6 +7,19 @@
 
 namespace wb {
 
+namespace {
+// Smallest batch evaluated in an OpenMP parallel loop. One quasi-steady load() costs 25-40 ns,
+// so 1000 plates are 25-40 us of work, comparable to the fork/join itself: measured on the shared
+// 2-core box (QS2, 1000 bodies) the parallel loop took 890 us wall against 112 us serial when the
+// machine was loaded (a team thread waits for a time slice); the idle team threads' spin-wait
+// adds CPU time on top (and slows the serial work that follows). With one thread the region
+// costs little (~0.1 us wall). Best-case (minimum) wall times with 2 threads paid from about
+// 4096 bodies (4096: 60 against 105 us; 16384: 391 against 505 us); medians on the loaded box
+// did not (16384: 16 ms against 0.5 ms). Hence parallel only from 4096 bodies, and
+// OMP_NUM_THREADS=1 is the better choice on a shared machine.
+constexpr long long kParallelMinBodies = 4096;
+}  // namespace
+
 void QuasiSteadyModel::computeLoads(const AeroContext& ctx, const AeroBody* bodies, AeroLoad* loads,
                                     std::size_t n)
 {
@@ -27,7 +40,7 @@ void QuasiSteadyModel::computeLoads(const AeroContext& ctx, const AeroBody* bodi
 	const long long nn = static_cast<long long>(n);
 	const double rho = ctx.air_density;
 	const btVector3* u = m_u.data();
-#pragma omp parallel for schedule(static) if (nn >= 64)
+#pragma omp parallel for schedule(static) if (nn >= kParallelMinBodies)
 	for (long long i = 0; i < nn; ++i)
 		loads[i] = load(bodies[i].geometry, bodies[i].state, u[i], rho);
 }

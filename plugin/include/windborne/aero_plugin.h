@@ -107,13 +107,36 @@ public:
 	void debugDraw(btIDebugDraw* drawer) override;
 
 	double time() const;                        // accumulated simulated time [s]
-	const AeroLoad& lastLoad(int index) const;  // load applied in the last substep
+	// Load applied in the last substep (zero before the first). The reference stays valid until
+	// the body is removed; it holds the value read at this call (call again after stepping).
+	const AeroLoad& lastLoad(int index) const;
 	const ImpactRecord& impact(int index) const;
 	btRigidBody* body(int index) const;
 
 private:
 	struct Entry;
+	// bodies of one force model, registration order: persistent arrays the model reads and writes
+	// directly (rebuilt only after addBody / removeBody, at the next substep)
+	struct Group {
+		ForceModel* model = nullptr;
+		std::vector<AeroBody> bodies;       // geometry and id set on rebuild, state written per substep
+		std::vector<AeroLoad> loads;        // zeroed before each computeLoads call
+		std::vector<btRigidBody*> rigid;    // rigid[k] is the Bullet body of bodies[k]
+		std::vector<Entry*> entry;          // its registration entry
+		std::vector<std::size_t> index;     // its registration index (for messages)
+	};
+	// what the impulse loop reads per body, in registration order (rebuilt with the groups)
+	struct Hot {
+		btRigidBody* body = nullptr;
+		const BodyState* start = nullptr;  // in its group's bodies
+		const AeroLoad* load = nullptr;    // in its group's loads
+		btVector3 invI{0, 0, 0};           // Bullet's inverse principal inertia when I was taken [1/(kg m^2)]
+		btVector3 I{0, 0, 0};              // principal inertia [kg m^2]
+	};
 	static void preTick(btDynamicsWorld* world, btScalar dt);
+	void rebuildGroups();
+	void checkStartStates(double t0, double dt) const;
+	void checkLoads(const Group& g, double t0) const;
 	AeroPluginDef m_def;
 	btDiscreteDynamicsWorld* m_world = nullptr;
 	std::vector<Entry*> m_entries;
@@ -122,11 +145,9 @@ private:
 	double m_time = 0;
 	double m_substepStart = 0;  // time at the start of the current substep [s]
 	int m_nextId = 0;
-	// scratch, grouped by model
-	std::vector<AeroBody> m_batch;
-	std::vector<AeroLoad> m_batchLoads;
-	std::vector<std::size_t> m_batchIndex;
-	std::vector<char> m_done;
+	std::vector<Group> m_groups;  // by model, in order of first registration
+	std::vector<Hot> m_hot;       // registration order
+	bool m_groupsDirty = true;    // addBody / removeBody since the last rebuild
 };
 
 }  // namespace wb
