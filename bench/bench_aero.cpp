@@ -2,21 +2,26 @@
 // stepping of the same scene (same world, same plates, no plugin), measured in the same run.
 //
 // The scene is makeBenchmarkScene(1000) (demos/common/scene.h): plates on a 10 x 10 x 10 lattice
-// 6 m apart, no ground, uniform wind 20 m/s, dt = 1 ms, CCD on, planar (QS2 is a 3DOF model).
-// Each repetition builds a fresh scene (untimed), steps 20 steps to warm up, then times S steps;
-// bare and aero repetitions alternate so that machine load drifts hit both alike. The ratio is
-// median(aero) / median(bare); min-based ratios printed too. A breakdown of the aero time is taken
-// from a third, instrumented scene: the plugin's pre-tick work (applyAerodynamics) and its
-// post-step impact scan (updateAction) are timed separately through wrappers, and the QS2 model
-// and the wind are timed alone with Google Benchmark. For information, the side-by-side is
-// repeated with CCD off (the plates' default is on).
+// 6 m apart, no ground, uniform wind 20 m/s, dt = 1 ms, CCD on (the plates' default), planar (QS2
+// is a 3DOF model). The plates are launched at the wind speed, so in both runs they drift with the
+// wind: bare and aero plates all stay above Bullet's CCD motion threshold and Bullet does the same
+// collision (CCD sweep) work in both (the output counts them). Each repetition builds a fresh
+// scene (untimed), steps 20 steps to warm up, then times S steps; bare and aero repetitions
+// alternate so that machine load drifts hit both alike. The ratio is median(aero) / median(bare);
+// min-based ratios printed too. The side-by-side is repeated with CCD off, Bullet's cheapest
+// stepping of these bodies and so the strictest baseline (its ratio on its own line). A breakdown
+// of the aero time is taken from instrumented scenes (CCD on and off): the plugin's pre-tick work
+// (applyAerodynamics) and its post-step impact scan (updateAction) are timed separately through
+// wrappers (also per plate); the QS2 model and the wind are timed alone with Google Benchmark.
 //
 // Times are process CPU times (all threads; OpenMP spin-waits included) because the machine is
 // shared and its wall clock mostly measures the other processes; wall times are printed too.
 // OpenMP threads default to 1 (bare Bullet is single-threaded); --threads N to change.
 //
 // Usage: bench_aero [--plates N] [--steps S] [--reps R] [--threads T] [Google Benchmark flags]
-// The LAST output line is exactly aero_overhead_ratio=<median aero CPU time / median bare CPU time>.
+// The second-to-last line is aero_overhead_ratio_ccd_off=<the same ratio with CCD off>; the LAST
+// output line is exactly aero_overhead_ratio=<median aero CPU time / median bare CPU time> for
+// the scene as it is (CCD on).
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -299,7 +304,9 @@ int main(int argc, char** argv)
 		            median(aeroCpu) / median(bareCpu), mn(aeroCpu) / mn(bareCpu), median(aeroWall) / median(bareWall),
 		            mn(aeroWall) / mn(bareWall));
 
-		std::printf("plates above the CCD motion threshold at the end: bare %d, aero %d (of %d)\n", bareCcd, aeroCcd, gPlates);
+		std::printf("plates above the CCD motion threshold at the end: bare %d, aero %d (of %d): both drift with the "
+		            "wind, so Bullet's CCD work is the same in both runs\n",
+		            bareCcd, aeroCcd, gPlates);
 		// the same without CCD: Bullet's cheapest stepping of these bodies, the strictest baseline
 		std::vector<double> bareNoCcd, aeroNoCcd;
 		gCcd = false;
@@ -308,14 +315,19 @@ int main(int argc, char** argv)
 			bareNoCcd.push_back(timeScene(false, gSteps).cpu);
 			aeroNoCcd.push_back(timeScene(true, gSteps).cpu);
 		}
+		std::printf("without CCD: bare %.1f us, aero %.1f us per step (CPU medians), ratio %.3f (CPU min %.3f)\n",
+		            us(median(bareNoCcd)), us(median(aeroNoCcd)), median(aeroNoCcd) / median(bareNoCcd),
+		            mn(aeroNoCcd) / mn(bareNoCcd));
+		const Breakdown off = instrumentedRun(gSteps);
 		gCcd = true;
-		std::printf("without CCD (information only): bare %.1f us, aero %.1f us per step (CPU medians), ratio %.3f\n",
-		            us(median(bareNoCcd)), us(median(aeroNoCcd)), median(aeroNoCcd) / median(bareNoCcd));
-		const Breakdown b = instrumentedRun(gSteps);
-		std::printf("aero step breakdown (instrumented run, CPU per step): total %.1f us = Bullet %.1f us + "
-		            "applyAerodynamics %.1f us + updateAction (impact scan) %.1f us\n",
-		            us(b.total), us(b.total - b.preTick - b.action), us(b.preTick), us(b.action));
-		// the ratio of process CPU times (medians): the machine is shared, wall times are not ours alone
+		const Breakdown on = instrumentedRun(gSteps);
+		for (const auto& [name, b] : {std::pair<const char*, Breakdown>{"CCD on", on}, {"CCD off", off}})
+			std::printf("aero step breakdown, %s (instrumented run, CPU per step): total %.1f us = Bullet %.1f us + "
+			            "applyAerodynamics %.1f us (%.1f ns per plate) + updateAction (impact scan) %.1f us\n",
+			            name, us(b.total), us(b.total - b.preTick - b.action), us(b.preTick), 1e3 * us(b.preTick) / gPlates,
+			            us(b.action));
+		// ratios of process CPU times (medians): the machine is shared, wall times are not ours alone
+		std::printf("aero_overhead_ratio_ccd_off=%.3f\n", median(aeroNoCcd) / median(bareNoCcd));
 		std::printf("aero_overhead_ratio=%.3f\n", median(aeroCpu) / median(bareCpu));
 		return 0;
 	}
