@@ -2,14 +2,15 @@
 //
 //   bench_fluid_cavity [--n 256] [--re 100] [--dt 0.002] [--steps 200]
 //                      [--steady-n 128] [--steady-time 20] [--no-steady] [--no-openfoam]
-//                      [--threads 1] [--case-dir DIR] [--out DIR]
+//                      [--threads 1] [--viscous both|explicit|implicit] [--case-dir DIR] [--out DIR]
 //
 // 1. Timing: n^2 cells, Re, 200 steps of dt = 0.002 (Co = 0.51 at 256^2) for icoFoam (PISO with 2
-//    correctors, GAMG pressure; case files bench/openfoam/cavity256, our own dictionaries). Our
-//    solver is explicit in the viscous term: when dt is above its viscous limit
-//    (dt nu (2/h^2) <= 0.4125) it takes the largest stable fixed dt (viscous number 0.4) and covers
-//    the SAME physical time (steps * dt) with more steps. Printed: wall time, ns/cell/step of both,
-//    and the ratios per step and for the same physical time.
+//    correctors, GAMG pressure; case files bench/openfoam/cavity256, our own dictionaries).
+//    windborne runs twice (--viscous both): with the Crank-Nicolson viscous term
+//    (SolverDef::implicit_viscosity) at the same dt and steps, and with the explicit viscous term,
+//    which above its limit (dt nu (2/h^2) <= 0.4125) takes the largest stable fixed dt (viscous
+//    number 0.4) and covers the SAME physical time (steps * dt) with more steps. Printed: wall and
+//    CPU time, ns/cell/step, and the ratios per cell-step and for the same physical time.
 // 2. Accuracy: both codes run to --steady-time on a --steady-n grid (icoFoam at Co = 0.51, ours
 //    adaptive at CFL 0.5); max |u - u_Ghia| on x = 0.5 and max |v - v_Ghia| on y = 0.5 over the
 //    interior points of Ghia, Ghia & Shin (1982) Tables I and II (Re 100, 400, 1000; copied from
@@ -156,7 +157,7 @@ double maxChange(const CellField& a, const CellField& b)
 }
 
 // ---------------------------------------------------------------------------- windborne side
-SolverDef cavityDef(int n, double re, int threads)
+SolverDef cavityDef(int n, double re, int threads, bool implicitViscosity)
 {
 	SolverDef d;
 	d.grid.dim = 2;
@@ -168,6 +169,7 @@ SolverDef cavityDef(int n, double re, int threads)
 	d.nu = 1.0 / re;
 	d.cfl = 0.5;
 	d.threads = threads;
+	d.implicit_viscosity = implicitViscosity;
 	return d;
 }
 
@@ -187,15 +189,16 @@ struct OurRun
 	bool dtReduced = false;
 };
 
-// fixed-dt run of `physicalTime` seconds; dt reduced to the viscous limit when needed
-OurRun runOursFixed(int n, double re, double dt, double physicalTime, int threads)
+// fixed-dt run of `physicalTime` seconds; with the explicit viscous term dt is reduced to the
+// viscous limit when needed
+OurRun runOursFixed(int n, double re, double dt, double physicalTime, int threads, bool implicitViscosity)
 {
-	Solver s(cavityDef(n, re, threads));
+	Solver s(cavityDef(n, re, threads, implicitViscosity));
 	s.applyBoundaryConditions(0.0);
 	OurRun r;
 	const double h = 1.0 / n, dtVisc = 0.4 / ((1.0 / re) * 2.0 / (h * h));
 	r.dt = dt;
-	if (dt > dtVisc)
+	if (!implicitViscosity && dt > dtVisc)
 	{
 		r.dt = physicalTime / std::ceil(physicalTime / dtVisc);
 		r.dtReduced = true;
@@ -210,9 +213,10 @@ OurRun runOursFixed(int n, double re, double dt, double physicalTime, int thread
 }
 
 // adaptive run to tEnd; returns the final field and the field one time unit earlier
-void runOursSteady(int n, double re, double tEnd, int threads, CellField& last, CellField& prev, double& wall, long& steps)
+void runOursSteady(int n, double re, double tEnd, int threads, bool implicitViscosity, CellField& last, CellField& prev,
+	double& wall, long& steps)
 {
-	Solver s(cavityDef(n, re, threads));
+	Solver s(cavityDef(n, re, threads, implicitViscosity));
 	s.applyBoundaryConditions(0.0);
 	const double t0 = now();
 	bool havePrev = false;
@@ -376,6 +380,7 @@ int main(int argc, char** argv)
 	double re = 100.0, dt = 0.002, steadyTime = 20.0;
 	long steps = 200;
 	bool steady = true, foam = true;
+	std::string viscous = "both";
 	std::string caseDir = sourceDir() + "/openfoam/cavity256", out;
 	for (int a = 1; a < argc; ++a)
 	{
@@ -402,6 +407,8 @@ int main(int argc, char** argv)
 			steady = false;
 		else if (arg == "--no-openfoam")
 			foam = false;
+		else if (arg == "--viscous")
+			viscous = next();
 		else if (arg == "--threads")
 			threads = std::stoi(next());
 		else if (arg == "--case-dir")
@@ -419,6 +426,12 @@ int main(int argc, char** argv)
 		std::fprintf(stderr, "bad option: need n, steady-n >= 8, re > 0, dt > 0, steps >= 1, steady-time > 1, threads >= 1\n");
 		return 2;
 	}
+	if (viscous != "both" && viscous != "explicit" && viscous != "implicit")
+	{
+		std::fprintf(stderr, "--viscous = %s must be both, explicit or implicit\n", viscous.c_str());
+		return 2;
+	}
+	const bool implicitSteady = viscous != "explicit";
 	const bool foamThere = foam && haveOpenFoam();
 	if (foam && !foamThere)
 		std::printf("OpenFOAM (icoFoam, blockMesh) is NOT on PATH: install the Debian package `openfoam` to run the baseline; printing windborne only\n");
@@ -428,11 +441,18 @@ int main(int argc, char** argv)
 	std::printf("bench_fluid_cavity: lid-driven cavity Re %g, %d^2 cells, %ld steps of dt %g (t = %g), Co = %.3f\n", re, n, steps, dt, T, dt * n);
 	std::printf("load average: %s (2 cores shared: wall times inflate under load; the CPU-second ratio is the steadier figure)\n", loadAverage().c_str());
 
-	// 1. timing
-	const OurRun ours = runOursFixed(n, re, dt, T, threads);
-	const double oursNs = 1e9 * ours.wall / (cells * ours.steps);
-	std::printf("\nwindborne (%d thread%s): %ld steps of dt %.4g%s, wall %.3f s (CPU %.3f s), %.1f ns/cell/step wall\n", threads, threads > 1 ? "s" : "",
-		ours.steps, ours.dt, ours.dtReduced ? " (explicit viscous limit: dt nu 2/h^2 = 0.4)" : "", ours.wall, ours.cpu, oursNs);
+	// 1. timing: windborne with the explicit viscous term (dt cut to its limit) and/or with the
+	// Crank-Nicolson viscous term at the benchmark's dt
+	std::vector<std::pair<std::string, OurRun>> runs;
+	if (viscous != "implicit")
+		runs.emplace_back("explicit viscous", runOursFixed(n, re, dt, T, threads, false));
+	if (viscous != "explicit")
+		runs.emplace_back("Crank-Nicolson viscous", runOursFixed(n, re, dt, T, threads, true));
+	std::printf("\n");
+	for (const auto& [name, r] : runs)
+		std::printf("windborne, %s (%d thread%s): %ld steps of dt %.4g%s, wall %.3f s (CPU %.3f s), %.1f ns/cell/step wall\n",
+			name.c_str(), threads, threads > 1 ? "s" : "", r.steps, r.dt,
+			r.dtReduced ? " (explicit viscous limit: dt nu 2/h^2 = 0.4)" : "", r.wall, r.cpu, 1e9 * r.wall / (cells * r.steps));
 	if (foamThere)
 	{
 		try
@@ -444,10 +464,14 @@ int main(int argc, char** argv)
 			std::printf("icoFoam (1 process, PISO 2 correctors, GAMG p): %ld steps of dt %g, wall %.3f s (CPU %.3f s; incl. start-up), %.1f ns/cell/step wall\n",
 				steps, dt, wall, cpuF, foamNs);
 			std::printf("anchor (fluid-benchmarks.md, issue 3): icoFoam 30.8 s for 200 steps at 256^2, ~2,350 ns/cell/step\n");
-			std::printf("ratio icoFoam / windborne, wall: per cell-step %.2f, for the same physical time t = %g: %.2f (target >= 10)\n",
-				foamNs / oursNs, T, wall / ours.wall);
-			std::printf("ratio icoFoam / windborne, CPU seconds: per cell-step %.2f, same physical time %.2f\n",
-				(cpuF / steps) / (ours.cpu / ours.steps), cpuF / ours.cpu);
+			for (const auto& [name, r] : runs)
+			{
+				const double oursNs = 1e9 * r.wall / (cells * r.steps);
+				std::printf("ratio icoFoam / windborne (%s), wall: per cell-step %.2f, same physical time t = %g: %.2f (target >= 10)\n",
+					name.c_str(), foamNs / oursNs, T, wall / r.wall);
+				std::printf("ratio icoFoam / windborne (%s), CPU seconds: per cell-step %.2f, same physical time %.2f\n",
+					name.c_str(), (cpuF / steps) / (r.cpu / r.steps), cpuF / r.cpu);
+			}
 			run("rm -rf '" + d + "'");
 		}
 		catch (const std::exception& e)
@@ -459,12 +483,13 @@ int main(int argc, char** argv)
 	// 2. steady-state accuracy
 	if (steady)
 	{
-		std::printf("\nsteady state on %d^2 to t = %g (Ghia et al. 1982 Re %g):\n", steadyN, steadyTime, re);
+		std::printf("\nsteady state on %d^2 to t = %g (Ghia et al. 1982 Re %g), windborne with the %s viscous term:\n",
+			steadyN, steadyTime, re, implicitSteady ? "Crank-Nicolson" : "explicit");
 		CellField last, prev;
 		double wall = 0.0;
 		long st = 0;
 		const double cpu0 = cpuSeconds(false);
-		runOursSteady(steadyN, re, steadyTime, threads, last, prev, wall, st);
+		runOursSteady(steadyN, re, steadyTime, threads, implicitSteady, last, prev, wall, st);
 		const double cpuOurs = cpuSeconds(false) - cpu0;
 		double eu, ev;
 		ghiaError(last, re, eu, ev);
