@@ -19,7 +19,13 @@
 //   Dzhanibekov effect; the default implicit term loses half the rotational energy in 30 s at
 //   60 Hz). The plugin instead advances the torque-free Euler equations I dw/dt = -w x I w in the
 //   body frame with one RK4 step per substep (Gyroscopic::TorqueFreeRk4). Order in a substep:
-//   loads from the t(n) state, then the RK4 update of w, then the impulses.
+//   loads from the t(n) state, then the RK4 update of w, then the impulses. The inertia is
+//   Bullet's inverse principal diagonal, compared every substep: a setMassProps on a registered
+//   body takes effect at the next substep. Where the update is the identity bit for bit (w = 0,
+//   or w along a body z axis that is exactly world Z, as for planar bodies) it is skipped.
+// - Cost. The per-model batches (AeroBody arrays the models read) persist between substeps and
+//   are rebuilt only after addBody / removeBody; each model's loads array is zeroed before its
+//   computeLoads call.
 // - Guards. Bullet's orientation update distorts rotations once |omega| dt > pi/4; the plugin
 //   throws wb::SimulationError when |omega| dt >= pi/4 (at the start of the substep and after its
 //   impulses), and when any state or load is not
