@@ -40,7 +40,13 @@ void QuasiSteadyModel::computeLoads(const AeroContext& ctx, const AeroBody* bodi
 	const long long nn = static_cast<long long>(n);
 	const double rho = ctx.air_density;
 	const btVector3* u = m_u.data();
-#pragma omp parallel for schedule(static) if (nn >= kParallelMinBodies)
+	if (nn < kParallelMinBodies)
+	{
+		// serial: no OpenMP runtime call at all
+		for (long long i = 0; i < nn; ++i) loads[i] = load(bodies[i].geometry, bodies[i].state, u[i], rho);
+		return;
+	}
+#pragma omp parallel for schedule(static)
 	for (long long i = 0; i < nn; ++i)
 		loads[i] = load(bodies[i].geometry, bodies[i].state, u[i], rho);
 }
