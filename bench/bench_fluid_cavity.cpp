@@ -11,8 +11,9 @@
 //    which above its limit (dt nu (2/h^2) <= 0.4125) takes the largest stable fixed dt (viscous
 //    number 0.4) and covers the SAME physical time (steps * dt) with more steps. Printed: wall and
 //    CPU time, ns/cell/step, and the ratios per cell-step and for the same physical time.
-// 2. Accuracy: both codes run to --steady-time on a --steady-n grid (icoFoam at Co = 0.51, ours
-//    adaptive at CFL 0.5); max |u - u_Ghia| on x = 0.5 and max |v - v_Ghia| on y = 0.5 over the
+// 2. Accuracy: both codes run to --steady-time on a --steady-n grid (icoFoam at dt = 0.51 / n; ours
+//    at the same fixed dt with the Crank-Nicolson viscous term, or adaptive at CFL 0.5 with the
+//    explicit one, --viscous explicit); max |u - u_Ghia| on x = 0.5 and max |v - v_Ghia| on y = 0.5 over the
 //    interior points of Ghia, Ghia & Shin (1982) Tables I and II (Re 100, 400, 1000; copied from
 //    ../shared/reference/fluid-benchmarks.md C.2). Both codes are post-processed identically from
 //    cell-centred velocities: x = 0.5 (a face line for even n) is the mean of the two adjacent
@@ -213,13 +214,16 @@ OurRun runOursFixed(int n, double re, double dt, double physicalTime, int thread
 }
 
 // adaptive run to tEnd; returns the final field and the field one time unit earlier
-void runOursSteady(int n, double re, double tEnd, int threads, bool implicitViscosity, CellField& last, CellField& prev,
-	double& wall, long& steps)
+// run to tEnd with a fixed dt (dtFixed > 0, the icoFoam step) or the adaptive dt (dtFixed = 0);
+// returns the final field and the field one time unit earlier, and the largest Courant number
+void runOursSteady(int n, double re, double tEnd, int threads, bool implicitViscosity, double dtFixed, CellField& last,
+	CellField& prev, double& wall, long& steps, double& maxCourant)
 {
 	Solver s(cavityDef(n, re, threads, implicitViscosity));
 	s.applyBoundaryConditions(0.0);
 	const double t0 = now();
 	bool havePrev = false;
+	maxCourant = 0.0;
 	while (s.time() < tEnd - 1e-12)
 	{
 		if (!havePrev && s.time() >= tEnd - 1.0 - 1e-12)
@@ -227,7 +231,10 @@ void runOursSteady(int n, double re, double tEnd, int threads, bool implicitVisc
 			prev = cellField(s);
 			havePrev = true;
 		}
-		s.step(std::min(s.adaptiveDt(), tEnd - s.time()));
+		const double dt = std::min(dtFixed > 0.0 ? dtFixed : s.adaptiveDt(), tEnd - s.time());
+		if (s.stepCount() % 100 == 0)
+			maxCourant = std::max(maxCourant, s.courant(dt));
+		s.step(dt);
 	}
 	wall = now() - t0;
 	steps = long(s.stepCount());
@@ -489,12 +496,16 @@ int main(int argc, char** argv)
 		double wall = 0.0;
 		long st = 0;
 		const double cpu0 = cpuSeconds(false);
-		runOursSteady(steadyN, re, steadyTime, threads, implicitSteady, last, prev, wall, st);
+		// with the Crank-Nicolson viscous term ours takes icoFoam's fixed step (same dt, same steps);
+		// with the explicit one the adaptive step (the viscous limit)
+		const double dtF = 0.51 / steadyN;  // icoFoam's step: Co = 0.51 as in the timing run
+		double maxCo = 0.0;
+		runOursSteady(steadyN, re, steadyTime, threads, implicitSteady, implicitSteady ? dtF : 0.0, last, prev, wall, st, maxCo);
 		const double cpuOurs = cpuSeconds(false) - cpu0;
 		double eu, ev;
 		ghiaError(last, re, eu, ev);
-		std::printf("  windborne: %ld adaptive steps, wall %.2f s (CPU %.2f s), max|u-u_Ghia| %.4f, max|v-v_Ghia| %.4f, max change over the last time unit %.2e\n",
-			st, wall, cpuOurs, eu, ev, maxChange(last, prev));
+		std::printf("  windborne: %ld %s steps (max Courant sum %.2f), wall %.2f s (CPU %.2f s), max|u-u_Ghia| %.4f, max|v-v_Ghia| %.4f, max change over the last time unit %.2e\n",
+			st, implicitSteady ? "fixed" : "adaptive", maxCo, wall, cpuOurs, eu, ev, maxChange(last, prev));
 		if (!out.empty())
 		{
 			std::ofstream fu(out + "/cavity_u_centerline.csv"), fv(out + "/cavity_v_centerline.csv");
@@ -511,7 +522,6 @@ int main(int argc, char** argv)
 		{
 			try
 			{
-				const double dtF = 0.51 / steadyN;  // Co = 0.51 as the timing run
 				const long total = long(std::lround(steadyTime / dtF));
 				const long every = long(std::lround(1.0 / dtF));
 				const std::string d = prepareCase(caseDir, steadyN, re, dtF, total * dtF, every);
