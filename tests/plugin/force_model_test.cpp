@@ -76,7 +76,7 @@ TEST(QuasiSteadyModel, BatchedLoadsMatchSingleBodyLoads)
 {
 	Qs2Model m;
 	CallbackWind wind([](const btVector3& x, double t) { return btVector3(10 + x.y() + t, 0.1 * x.x(), 0); });
-	for (std::size_t n : {std::size_t(3), std::size_t(200)})
+	for (std::size_t n : {std::size_t(3), std::size_t(200), std::size_t(5000)})
 	{
 		std::vector<AeroBody> bodies(n);
 		for (std::size_t i = 0; i < n; ++i)

@@ -64,7 +64,7 @@ public:
 };
 
 // Base for quasi-steady models: samples the wind at all centroids in one batched call, then
-// evaluates load() per body (OpenMP-parallel for n >= 64). load() must be thread-safe (const,
+// evaluates load() per body (OpenMP-parallel for n >= 4096, serial below: measured cheaper). load() must be thread-safe (const,
 // no shared scratch). Models: Qs1Model, Qs2Model (qs1_model.h, qs2_model.h), Qs3dModel.
 class QuasiSteadyModel : public ForceModel {
 public:
