@@ -4,7 +4,7 @@
 //
 //   wb_fluid forced-rotation [--omega-star 0.75] [--dim 2|3] [--n 24] [--re 1e5]
 //                            [--thickness 0.0254] [--cycles 2] [--transient 1]
-//                            [--les vreman|wale|none] [--advection central|quick]
+//                            [--les vreman|wale|none] [--advection central|quick] [--retraction 0]
 //                            [--sweep 1 [--omega-list 0.1,0.25,...]] --out DIR
 //
 // L = 1 m chord (and span W = L in 3D), U = 1 m/s, omega = omega* U / L > 0 (counter-clockwise
@@ -92,6 +92,8 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	body.name = "plate";
 	body.shape.kind = ShapeKind::Plate;
 	body.shape.size = Eigen::Vector3d(L, thickness, L);
+	// edge retraction in cells (docs/models/ibm.md section 2); 0 in the recorded sweep
+	body.shape.retraction = opts.extraDouble("retraction", 0.0) * L / n;
 	const double omega = omegaStar * U / L;
 	body.state.w_WB = Eigen::Vector3d(0.0, 0.0, omega);
 	const int id = ibm.addBody(body);

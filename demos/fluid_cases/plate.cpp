@@ -3,7 +3,7 @@
 //
 //   wb_fluid plate [--dim 3|2] [--n 10] [--re 1e5] [--t-end 40] [--t-avg 15]
 //                  [--thickness 0.0254] [--les vreman|wale|none] [--advection central|quick]
-//                  [--ti 0.01] [--tl 0.5] [--kick 0.1] [--iterations 3] [--spacing 1]
+//                  [--ti 0.01] [--tl 0.5] [--kick 0.1] [--retraction 0.3] [--iterations 3] [--spacing 1]
 //                  [--kernel roma|peskin]
 //                  [--length 14] [--height 7] [--width 7] [--steps K] --out DIR
 //
@@ -93,6 +93,8 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	body.name = "plate";
 	body.shape.kind = ShapeKind::Plate;
 	body.shape.size = Eigen::Vector3d(L, opts.extraDouble("thickness", 0.0254) * L, L);
+	// edge retraction in cells (docs/models/ibm.md section 2; the cylinder case uses the same 0.3)
+	body.shape.retraction = opts.extraDouble("retraction", 0.3) * L / n;
 	// body y (the normal) along world +X: rotate by -90 degrees about +Z (chord along world Y)
 	body.state.R_WB = Eigen::AngleAxisd(-0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 	const int id = ibm.addBody(body);
@@ -174,6 +176,7 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	result.set("l_over_dx", double(n));
 	result.set("les", sgsModelName(les.model));
 	result.set("inflow_intensity", ti);
+	result.set("retraction_cells", body.shape.retraction * n / L);
 	result.set("advection", adv);
 	result.set("markers", double(ibm.markers(id).size()));
 	result.set("slip_after_forcing_max", slipMax);

@@ -51,7 +51,9 @@ void validate(const ShapeDef& s, int dim)
 		requireSize("plate thickness size.y", s.size.y(), true);
 		if (dim == 3)
 			requireSize("plate span size.z", s.size.z(), false);
-		smallest = s.size.y();
+		// in-plane sizes (a sheet retracts its edges; a thick plate checks 2 r_d < t when its
+		// markers are made)
+		smallest = dim == 3 ? std::min(s.size.x(), s.size.z()) : s.size.x();
 		break;
 	case ShapeKind::Box:
 		requireSize("box size.x", s.size.x(), false);
@@ -74,7 +76,7 @@ void validate(const ShapeDef& s, int dim)
 		break;
 	}
 	if (!std::isfinite(s.retraction) || s.retraction < 0.0 ||
-	    (s.retraction > 0.0 && s.retraction >= 0.5 * smallest && !(s.kind == ShapeKind::Plate && smallest == 0.0)))
+	    (s.retraction > 0.0 && s.retraction >= 0.5 * smallest))
 	{
 		std::ostringstream os;
 		os << "retraction = " << s.retraction << " m is out of range: must be >= 0 m and < " << 0.5 * smallest
@@ -160,16 +162,24 @@ std::vector<Marker> generateMarkers(const ShapeDef& shape, int dim, double spaci
 		const double t = shape.size.y();
 		if (t < spacing)
 		{
-			// zero-thickness model: one sheet on the mid-surface (no retraction across it)
+			// zero-thickness model: one sheet on the mid-surface; retraction pulls its edges in
+			// (none across the sheet), like the closed shapes' surfaces
+			const double L = shape.size.x() - 2.0 * rd, W = shape.size.z() - 2.0 * rd;
 			if (dim == 2)
-				segmentMarkers(out, Eigen::Vector3d::Zero(), Eigen::Vector3d(shape.size.x(), 0.0, 0.0), spacing, h);
+				segmentMarkers(out, Eigen::Vector3d::Zero(), Eigen::Vector3d(L, 0.0, 0.0), spacing, h);
 			else
-				rectangleMarkers(out, Eigen::Vector3d::Zero(), Eigen::Vector3d(shape.size.x(), 0.0, 0.0),
-				                 Eigen::Vector3d(0.0, 0.0, shape.size.z()), spacing, h);
+				rectangleMarkers(out, Eigen::Vector3d::Zero(), Eigen::Vector3d(L, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, W),
+				                 spacing, h);
 		}
 		else
 		{
 			// resolved thickness: a closed box with both faces and the rims
+			if (2.0 * rd >= t)
+			{
+				std::ostringstream os;
+				os << "retraction = " << rd << " m is out of range: must be < half the plate thickness " << 0.5 * t << " m";
+				detail::inputError(os.str());
+			}
 			boxMarkers(out, shape.size - Eigen::Vector3d::Constant(2.0 * rd), dim, spacing, h);
 		}
 		break;

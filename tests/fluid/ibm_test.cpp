@@ -119,6 +119,21 @@ TEST(Markers, SurfaceAreasAndPlacement)
 	}
 	EXPECT_NEAR(vol, 0.5 * h, 1e-12);
 
+	plate.retraction = 0.3 * h;  // a sheet pulls its edges in by the retraction
+	auto mr = generateMarkers(plate, 3, h, h);
+	double xmax = 0.0, zmax = 0.0;
+	vol = 0.0;
+	for (const Marker& m : mr)
+	{
+		xmax = std::max(xmax, std::fabs(m.r_B.x()));
+		zmax = std::max(zmax, std::fabs(m.r_B.z()));
+		vol += m.volume;
+	}
+	EXPECT_LT(xmax, 0.5 - 0.3 * h);
+	EXPECT_LT(zmax, 0.25 - 0.3 * h);
+	EXPECT_NEAR(vol, (1.0 - 0.6 * h) * (0.5 - 0.6 * h) * h, 1e-12);
+	plate.retraction = 0.0;
+
 	plate.size.y() = 0.2;  // resolved thickness: a closed box, area 2(0.5 + 0.2 + 0.1)
 	auto mb = generateMarkers(plate, 3, h, h);
 	vol = 0.0;
