@@ -120,21 +120,10 @@ int run(int argc, char** argv)
 {
 	CommandLine cl("wb_flight", "Flies one plate released at rest in a uniform wind along +X until it first touches the\n"
 	                            "ground y = 0 (or --duration); writes the trajectory CSV, a summary JSON and a plot PNG.");
-	cl.option("model", "M", "force model: none, qs1, qs2, qs3d (default qs2; qs1/qs2 are planar)");
+	declareSharedFlightOptions(cl);
 	cl.option("alpha0", "DEG", "initial angle of attack [deg] in [-180, 180] (default 30); theta0 = -alpha0");
 	cl.option("yaw", "DEG", "yaw about world +Y after the pitch [deg] in [-180, 180] (default 0; must be 0 for qs1/qs2)");
-	cl.option("wind", "U", "uniform wind speed along +X [m/s] > 0 (default 20)");
-	cl.option("length", "L", "chord L [m] > 0 (default 1.0)");
-	cl.option("width", "W", "span W [m] > 0 (default 1.0)");
-	cl.option("thickness", "T", "thickness [m] > 0 (default 0.0254)");
-	cl.option("mass", "M", "mass [kg] > 0 (default 3.0)");
-	cl.option("air-density", "RHO", "air density [kg/m^3] > 0 (default 1.225)");
-	cl.option("height", "H", "initial centroid height [m] (default 10); plate must start clear of the ground");
-	cl.option("dt", "DT", "time step = one Bullet substep [s] (default 1e-3); must be < (pi/4) / (4 V / L), "
-	                      "V = max(U, sqrt(2 g H))");
-	cl.option("duration", "S", "longest flight [s] > 0 (default 10)");
 	cl.option("every", "N", "write every N-th step to the CSV (default 1; the final state is always written)");
-	cl.option("coefficients", "FILE", "rotating-plate coefficient table (default: the ESTIMATE defaults)");
 	cl.option("out", "FILE", "trajectory CSV (default traj.csv)");
 	cl.option("summary", "FILE", "summary JSON (default summary.json)");
 	cl.option("plot", "FILE", "plot PNG (default plot.png)");
@@ -144,20 +133,10 @@ int run(int argc, char** argv)
 	}
 
 	FlightConfig c;
-	c.model = cl.text("model", c.model);
+	readSharedFlightOptions(cl, c);
 	c.alpha0_deg = cl.number("alpha0", c.alpha0_deg, Range::closed(-180, 180), "deg");
 	c.yaw_deg = cl.number("yaw", c.yaw_deg, Range::closed(-180, 180), "deg");
-	c.wind = cl.number("wind", c.wind, Range::positive(), "m/s");
-	c.geometry.length = cl.number("length", c.geometry.length, Range::positive(), "m");
-	c.geometry.width = cl.number("width", c.geometry.width, Range::positive(), "m");
-	c.geometry.thickness = cl.number("thickness", c.geometry.thickness, Range::positive(), "m");
-	c.mass = cl.number("mass", c.mass, Range::positive(), "kg");
-	c.air_density = cl.number("air-density", c.air_density, Range::positive(), "kg/m^3");
-	c.height = cl.number("height", c.height, Range::positive(), "m");
-	c.dt = cl.number("dt", c.dt, Range::positive(), "s");
-	c.duration = cl.number("duration", c.duration, Range::positive(), "s");
 	c.every = cl.integer("every", c.every, 1, 1000000000L);
-	c.coefficients = cl.text("coefficients", "");
 	validateFlightConfig(c);
 
 	const std::string outPath = cl.text("out", "traj.csv");

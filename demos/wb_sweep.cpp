@@ -203,36 +203,16 @@ int run(int argc, char** argv)
 {
 	CommandLine cl("wb_sweep", "Flies alpha0 = -85, -80, ..., 90 deg (36 flights, OpenMP) and compares Kx*(Kt*) and u/U(Kx*)\n"
 	                           "with Lin et al. (2006) and the seed's Eq 24 (its Fig 5).");
-	cl.option("model", "M", "force model: none, qs1, qs2, qs3d (default qs2)");
+	declareSharedFlightOptions(cl);
 	cl.option("out", "DIR", "output directory, created if missing (default sweep)");
-	cl.option("wind", "U", "uniform wind speed along +X [m/s] > 0 (default 20)");
-	cl.option("length", "L", "chord L [m] > 0 (default 1.0)");
-	cl.option("width", "W", "span W [m] > 0 (default 1.0)");
-	cl.option("thickness", "T", "thickness [m] > 0 (default 0.0254)");
-	cl.option("mass", "M", "mass [kg] > 0 (default 3.0)");
-	cl.option("air-density", "RHO", "air density [kg/m^3] > 0 (default 1.225)");
-	cl.option("height", "H", "initial centroid height [m] (default 10)");
-	cl.option("dt", "DT", "time step = one Bullet substep [s] (default 1e-3), as wb_flight");
-	cl.option("duration", "S", "longest flight [s] > 0 (default 10)");
 	cl.option("every", "N", "write every N-th step to the per-flight CSVs (default 1)");
-	cl.option("coefficients", "FILE", "rotating-plate coefficient table (default: the ESTIMATE defaults)");
 	if (!cl.parse(argc, argv)) {
 		std::cout << cl.usage();
 		return 0;
 	}
 	FlightConfig base;
-	base.model = cl.text("model", base.model);
-	base.wind = cl.number("wind", base.wind, Range::positive(), "m/s");
-	base.geometry.length = cl.number("length", base.geometry.length, Range::positive(), "m");
-	base.geometry.width = cl.number("width", base.geometry.width, Range::positive(), "m");
-	base.geometry.thickness = cl.number("thickness", base.geometry.thickness, Range::positive(), "m");
-	base.mass = cl.number("mass", base.mass, Range::positive(), "kg");
-	base.air_density = cl.number("air-density", base.air_density, Range::positive(), "kg/m^3");
-	base.height = cl.number("height", base.height, Range::positive(), "m");
-	base.dt = cl.number("dt", base.dt, Range::positive(), "s");
-	base.duration = cl.number("duration", base.duration, Range::positive(), "s");
+	readSharedFlightOptions(cl, base);
 	const long every = cl.integer("every", 1, 1, 1000000000L);
-	base.coefficients = cl.text("coefficients", "");
 	const std::string dir = cl.text("out", "sweep");
 	if (dir.empty()) throw InputError("--out = '' is out of range: must be a directory path");
 

@@ -397,4 +397,35 @@ Json flightSummary(const FlightConfig& c, const FlightResult& r)
 	return j;
 }
 
+void declareSharedFlightOptions(CommandLine& cl)
+{
+	cl.option("model", "M", "force model: none, qs1, qs2, qs3d (default qs2; qs1/qs2 are planar)");
+	cl.option("wind", "U", "uniform wind speed along +X [m/s] > 0 (default 20)");
+	cl.option("length", "L", "chord L [m] > 0 (default 1.0)");
+	cl.option("width", "W", "span W [m] > 0 (default 1.0)");
+	cl.option("thickness", "T", "thickness [m] > 0 (default 0.0254)");
+	cl.option("mass", "M", "mass [kg] > 0 (default 3.0)");
+	cl.option("air-density", "RHO", "air density [kg/m^3] > 0 (default 1.225)");
+	cl.option("height", "H", "initial centroid height [m] (default 10); plate must start clear of the ground");
+	cl.option("dt", "DT", "time step = one Bullet substep [s] (default 1e-3); must be < (pi/4) / (4 V / L), "
+	                      "V = max(U, sqrt(2 g H))");
+	cl.option("duration", "S", "longest flight [s] > 0 (default 10)");
+	cl.option("coefficients", "FILE", "rotating-plate coefficient table (default: the ESTIMATE defaults)");
+}
+
+void readSharedFlightOptions(const CommandLine& cl, FlightConfig& c)
+{
+	c.model = cl.text("model", c.model);
+	c.wind = cl.number("wind", c.wind, Range::positive(), "m/s");
+	c.geometry.length = cl.number("length", c.geometry.length, Range::positive(), "m");
+	c.geometry.width = cl.number("width", c.geometry.width, Range::positive(), "m");
+	c.geometry.thickness = cl.number("thickness", c.geometry.thickness, Range::positive(), "m");
+	c.mass = cl.number("mass", c.mass, Range::positive(), "kg");
+	c.air_density = cl.number("air-density", c.air_density, Range::positive(), "kg/m^3");
+	c.height = cl.number("height", c.height, Range::positive(), "m");
+	c.dt = cl.number("dt", c.dt, Range::positive(), "s");
+	c.duration = cl.number("duration", c.duration, Range::positive(), "s");
+	c.coefficients = cl.text("coefficients", c.coefficients);
+}
+
 }  // namespace wb

@@ -16,6 +16,7 @@
 #include <LinearMath/btQuaternion.h>
 #include <LinearMath/btVector3.h>
 
+#include "cli.h"
 #include "json.h"
 #include "windborne/aero_plugin.h"
 #include "windborne/plate.h"
@@ -47,6 +48,13 @@ double maxStableDt(const FlightConfig& c);
 
 // Throws wb::InputError naming the option (e.g. "--mass = -1 kg is out of range: must be > 0 kg").
 void validateFlightConfig(const FlightConfig& c);
+
+// The options wb_flight and wb_sweep share, with the same names, meanings and defaults: --model,
+// --wind, --length, --width, --thickness, --mass, --air-density, --height, --dt, --duration,
+// --coefficients. declare...() adds them to a command line; read...() fills `c` from the parsed
+// line (options not given keep the values already in `c`).
+void declareSharedFlightOptions(CommandLine& cl);
+void readSharedFlightOptions(const CommandLine& cl, FlightConfig& c);
 
 // q0 = q(+Y, yaw) * q(+Z, -alpha0).
 btQuaternion initialOrientation(double alpha0_deg, double yaw_deg);
