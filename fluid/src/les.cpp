@@ -50,10 +50,13 @@ void LesDef::validate() const
 	requireRange("les.c_wale", c_wale, 0.0, 2.0);
 }
 
-double vremanViscosity(const Gradient3& g, double dx, double dy, double dz, double c)
+namespace {
+
+// Vreman's nu_t from g[i][j] = du_i/dx_j and the squared cell sizes (the public function and the
+// grid loop share this code)
+inline double vremanCore(const Gradient3& g, const double d2[3], double c)
 {
 	// alpha_mi = du_i/dx_m = g[i][m]; beta_ij = sum_m Delta_m^2 alpha_mi alpha_mj
-	const double d2[3] = {dx * dx, dy * dy, dz * dz};
 	double beta[3][3];
 	double aa = 0.0;
 	for (int i = 0; i < 3; ++i)
@@ -80,7 +83,8 @@ double vremanViscosity(const Gradient3& g, double dx, double dy, double dz, doub
 	return c * std::sqrt(b / aa);
 }
 
-double waleViscosity(const Gradient3& g, double delta, double cw)
+// WALE's nu_t from g and cw2d2 = (Cw Delta)^2
+inline double waleCore(const Gradient3& g, double cw2d2)
 {
 	// g2 = g g; Sd = sym(g2) - tr(g2)/3 I; S = sym(g)
 	double g2[3][3];
@@ -105,7 +109,20 @@ double waleViscosity(const Gradient3& g, double delta, double cw)
 	if (!(den > 0.0))
 		return 0.0;
 	// Nicoud & Ducros (1999) Eq. 13
-	return cw * cw * delta * delta * sdsd * rs / den;
+	return cw2d2 * sdsd * rs / den;
+}
+
+}  // namespace
+
+double vremanViscosity(const Gradient3& g, double dx, double dy, double dz, double c)
+{
+	const double d2[3] = {dx * dx, dy * dy, dz * dz};
+	return vremanCore(g, d2, c);
+}
+
+double waleViscosity(const Gradient3& g, double delta, double cw)
+{
+	return waleCore(g, cw * cw * delta * delta);
 }
 
 Gradient3 cellGradient(const Grid& grid, const Field& u, const Field& v, const Field& w,
@@ -132,34 +149,75 @@ Gradient3 cellGradient(const Grid& grid, const Field& u, const Field& v, const F
 	return g;
 }
 
-void computeEddyViscosity(const LesDef& def, const Grid& grid, const Field& u, const Field& v,
+namespace {
+
+// the grid loop for one model, with row pointers (the same stencil as cellGradient)
+template <SgsModel Model>
+void eddyViscosityLoop(const LesDef& def, const Grid& grid, const Field& u, const Field& v,
 	const Field& w, Field& nu_t)
 {
 	const int nx = grid.nx, ny = grid.ny, nz = grid.nz;
 	const bool is3d = grid.dim == 3;
-	const double dzV = is3d ? grid.dz : 0.0;
+	const std::ptrdiff_t sy = grid.sy, sz = is3d ? grid.sz : 0;
+	const double ix = 1.0 / grid.dx, iy = 1.0 / grid.dy, iz = is3d ? 1.0 / grid.dz : 0.0;
+	const double hx = 0.25 * ix, hy = 0.25 * iy, hz = 0.25 * iz;
+	const double d2[3] = {grid.dx * grid.dx, grid.dy * grid.dy, is3d ? grid.dz * grid.dz : 0.0};
 	const double delta = is3d ? std::cbrt(grid.dx * grid.dy * grid.dz) : std::sqrt(grid.dx * grid.dy);
-	const SgsModel model = def.model;
-	const double cv = def.c_vreman, cw = def.c_wale;
+	const double cv = def.c_vreman, cw2d2 = def.c_wale * def.c_wale * delta * delta;
 #pragma omp parallel for collapse(2) schedule(static)
 	for (int k = 0; k < nz; ++k)
 	{
 		for (int j = 0; j < ny; ++j)
 		{
+			// every field shares the grid's flat layout (grid.h)
+			const std::ptrdiff_t row = grid.idx(0, j, k);
+			const double* U = u.data() + row;
+			const double* V = v.data() + row;
+			const double* W = w.data() + row;
+			double* out = nu_t.data() + row;
 			for (int i = 0; i < nx; ++i)
 			{
-				double nut = 0.0;
-				if (model != SgsModel::None)
+				Gradient3 g{};
+				g[0][0] = (U[i + 1] - U[i]) * ix;
+				g[1][1] = (V[i + sy] - V[i]) * iy;
+				g[0][1] = (U[i + sy] + U[i + 1 + sy] - U[i - sy] - U[i + 1 - sy]) * hy;
+				g[1][0] = (V[i + 1] + V[i + 1 + sy] - V[i - 1] - V[i - 1 + sy]) * hx;
+				if (is3d)
 				{
-					const Gradient3 g = cellGradient(grid, u, v, w, i, j, k);
-					nut = model == SgsModel::Vreman
-						? vremanViscosity(g, grid.dx, grid.dy, dzV, cv)
-						: waleViscosity(g, delta, cw);
+					g[2][2] = (W[i + sz] - W[i]) * iz;
+					g[0][2] = (U[i + sz] + U[i + 1 + sz] - U[i - sz] - U[i + 1 - sz]) * hz;
+					g[1][2] = (V[i + sz] + V[i + sy + sz] - V[i - sz] - V[i + sy - sz]) * hz;
+					g[2][0] = (W[i + 1] + W[i + 1 + sz] - W[i - 1] - W[i - 1 + sz]) * hx;
+					g[2][1] = (W[i + sy] + W[i + sy + sz] - W[i - sy] - W[i - sy + sz]) * hy;
 				}
-				nu_t(i, j, k) = nut;
+				out[i] = Model == SgsModel::Vreman ? vremanCore(g, d2, cv) : waleCore(g, cw2d2);
 			}
 		}
 	}
+}
+
+}  // namespace
+
+void computeEddyViscosity(const LesDef& def, const Grid& grid, const Field& u, const Field& v,
+	const Field& w, Field& nu_t)
+{
+	switch (def.model)
+	{
+	case SgsModel::Vreman:
+		eddyViscosityLoop<SgsModel::Vreman>(def, grid, u, v, w, nu_t);
+		return;
+	case SgsModel::Wale:
+		eddyViscosityLoop<SgsModel::Wale>(def, grid, u, v, w, nu_t);
+		return;
+	case SgsModel::None:
+		break;
+	}
+	const int ny = grid.ny, nz = grid.nz, nx = grid.nx;
+#pragma omp parallel for collapse(2) schedule(static)
+	for (int k = 0; k < nz; ++k)
+		for (int j = 0; j < ny; ++j)
+			for (int i = 0; i < nx; ++i)
+				nu_t(i, j, k) = 0.0;
 }
 
 EddyViscosityFn makeEddyViscosityHook(const LesDef& def)

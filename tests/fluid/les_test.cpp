@@ -339,3 +339,39 @@ TEST(SubgridModels, BadInputNamesParameter)
 	EXPECT_EQ(sgsModelFromName("wale"), SgsModel::Wale);
 	EXPECT_STREQ(sgsModelName(SgsModel::Vreman), "vreman");
 }
+
+// The optimised grid loop and the per-cell cellGradient + model functions agree at every cell of
+// a random field (2D and 3D, both models).
+TEST(SubgridModels, GridLoopMatchesCellGradient)
+{
+	std::mt19937_64 rng(5);
+	std::uniform_real_distribution<double> ud(-1.0, 1.0);
+	for (int dim : {2, 3})
+	{
+		const Grid g = makeGrid(dim, 7, 0.7, 0.8, 0.9);
+		Field u(g), v(g), w(g), nut(g);
+		for (std::size_t q = 0; q < u.size(); ++q)
+		{
+			u.raw()[q] = ud(rng);
+			v.raw()[q] = ud(rng);
+			w.raw()[q] = dim == 3 ? ud(rng) : 0.0;
+		}
+		for (SgsModel model : {SgsModel::Vreman, SgsModel::Wale})
+		{
+			LesDef def;
+			def.model = model;
+			computeEddyViscosity(def, g, u, v, w, nut);
+			const double delta = dim == 3 ? std::cbrt(g.dx * g.dy * g.dz) : std::sqrt(g.dx * g.dy);
+			for (int k = 0; k < g.nz; ++k)
+				for (int j = 0; j < g.ny; ++j)
+					for (int i = 0; i < g.nx; ++i)
+					{
+						const Gradient3 cg = cellGradient(g, u, v, w, i, j, k);
+						const double ref = model == SgsModel::Vreman
+							? vremanViscosity(cg, g.dx, g.dy, dim == 3 ? g.dz : 0.0, def.c_vreman)
+							: waleViscosity(cg, delta, def.c_wale);
+						ASSERT_NEAR(nut(i, j, k), ref, 1e-13 * std::max(ref, 1e-6)) << dim << "D " << sgsModelName(model);
+					}
+		}
+	}
+}
