@@ -250,3 +250,33 @@ TEST(InflowTurbulenceInSolver, RestartBitForBit)
 	EXPECT_THROW(c.loadCheckpoint(path), InputError);
 	std::remove(path.c_str());
 }
+
+// 2D: the same inflow callback on a 2D grid (the plane has one point across, z = zc(0)), with an
+// LES model on; the inlet carries the generator's u, and the run stays finite and divergence-free.
+TEST(InflowTurbulenceInSolver, TwoDimensionalInletWithLes)
+{
+	auto gen = std::make_shared<const InflowTurbulence>(turbDef());
+	SolverDef d = inflowDef(gen);
+	d.grid.dim = 2;
+	d.grid.nz = 1;
+	Solver s(d);
+	const Grid& g = s.grid();
+	for (int j = 0; j < g.ny; ++j)
+		for (int i = 0; i <= g.nx; ++i)
+			s.u()(i, j, 0) = 5.0;
+	s.applyBoundaryConditions(0.0);
+	LesDef les;
+	les.model = SgsModel::Wale;
+	attachLes(s, les);
+	for (int m = 0; m < 3; ++m)
+		s.step(0.01);
+	double maxErr = 0.0;
+	for (int j = 0; j < g.ny; ++j)
+	{
+		const Vec3 ref = gen->velocity({g.xf(0), g.yc(j), g.zc(0)}, s.time());
+		maxErr = std::max(maxErr, std::fabs(s.u()(0, j, 0) - ref.x));
+	}
+	EXPECT_LT(maxErr, 1e-12);
+	EXPECT_LT(s.maxDivergence() * g.dx, 1e-12);
+	EXPECT_TRUE(std::isfinite(s.kineticEnergy()));
+}
