@@ -5,6 +5,7 @@
 //   wb_fluid forced-rotation [--omega-star 0.75] [--dim 2|3] [--n 24] [--re 1e5]
 //                            [--thickness 0.0254] [--cycles 2] [--transient 1]
 //                            [--les vreman|wale|none] [--advection central|quick] [--retraction 0]
+//                            [--upstream 6|4] [--length 20|12] [--height 12|8] [--width 6]
 //                            [--sweep 1 [--omega-list 0.1,0.25,...]] --out DIR
 //
 // L = 1 m chord (and span W = L in 3D), U = 1 m/s, omega = omega* U / L > 0 (counter-clockwise
@@ -57,8 +58,13 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 
 	SolverDef def;
 	def.grid.dim = dim;
-	const double up = dim == 2 ? 6.0 : 4.0, down = dim == 2 ? 14.0 : 8.0, half = dim == 2 ? 6.0 : 4.0;
-	const double halfZ = 3.0;
+	// box: x in [-upstream, length - upstream] L, y in [-height/2, height/2] L, z in [-width/2, width/2] L
+	const double up = ic::positiveOption(opts, "upstream", dim == 2 ? 6.0 : 4.0);
+	const double down = ic::positiveOption(opts, "length", dim == 2 ? 20.0 : 12.0) - up;
+	const double half = 0.5 * ic::positiveOption(opts, "height", dim == 2 ? 12.0 : 8.0);
+	const double halfZ = 0.5 * ic::positiveOption(opts, "width", 6.0);
+	if (!(down > 1.0))
+		throw InputError("--length must exceed --upstream + 1 (the plate and its near wake)");
 	def.grid.lx = (up + down) * L;
 	def.grid.ly = 2.0 * half * L;
 	def.grid.nx = int(std::lround((up + down) * n));
