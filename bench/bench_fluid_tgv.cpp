@@ -194,6 +194,12 @@ int main(int argc, char** argv)
 		std::printf("(wall times: fastest block; CPU s/step: all threads, mean over the blocks; a CPU/wall ratio\n"
 		            " well below the thread count means the threads were waiting for cores)\n");
 		std::printf("OpenMP speed-up 1 -> 2 threads: %.2f (target >= 1.7)\n", t1.secondsPerStep / t2.secondsPerStep);
+		// CPU seconds per wall second of the 2-thread run: ~2 when both cores were ours
+		const double cores = t2.cpuPerStep / t2.secondsPerStep;
+		if (cores < 1.6)
+			std::printf("WARNING: the 2-thread run used %.2f cores on average: the machine is shared, so the speed-up\n"
+			            "above is not a property of the code. Rerun on an idle machine; on a shared one\n"
+			            "OMP_WAIT_POLICY=PASSIVE avoids the collapse of spinning barriers.\n", cores);
 		// cost of the subgrid models (hook + variable-viscosity viscous term), 1 thread
 		const Timing tv = timeSteps(n, 1, steps, repeats, SgsModel::Vreman);
 		const Timing tw = timeSteps(n, 1, steps, repeats, SgsModel::Wale);
