@@ -77,7 +77,16 @@ int main(int argc, char** argv)
 	// machine (threaded FFT 2.2x slower at load average 6). libgomp reads OMP_WAIT_POLICY when it
 	// loads, so re-execute once with PASSIVE unless the user chose a policy.
 	if (!std::getenv("OMP_WAIT_POLICY") && setenv("OMP_WAIT_POLICY", "PASSIVE", 1) == 0)
-		execv("/proc/self/exe", argv);  // returns only on failure: carry on with the default
+	{
+		// the resolved path keeps the process name "wb_fluid" in ps/top
+		char self[4096];
+		const ssize_t len = readlink("/proc/self/exe", self, sizeof self - 1);
+		if (len > 0)
+		{
+			self[len] = '\0';
+			execv(self, argv);  // returns only on failure: carry on with the default policy
+		}
+	}
 	try
 	{
 		if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")
