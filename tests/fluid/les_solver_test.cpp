@@ -280,3 +280,63 @@ TEST(InflowTurbulenceInSolver, TwoDimensionalInletWithLes)
 	EXPECT_LT(s.maxDivergence() * g.dx, 1e-12);
 	EXPECT_TRUE(std::isfinite(s.kineticEnergy()));
 }
+
+// Energy budget of the subgrid term through the solver: inviscid (nu = 0) Taylor-Green vortex,
+// one small step. The kinetic-energy loss rate equals the subgrid dissipation <2 nu_t S:S>
+// evaluated with the same cell-centred gradients (within 3 % at 32^3; the difference is the
+// staggered operator's edge interpolation of nu_t and the time step). Without a model the central
+// scheme conserves the energy. The subgrid dissipation falls about as Delta^2 (16^3 -> 32^3: / 4).
+TEST(LesInSolver, EnergyBudgetClosesInviscidTaylorGreen)
+{
+	auto run = [](int n, SgsModel model, double& rate, double& sgs)
+	{
+		SolverDef d = tgvDef(n);
+		d.nu = 0.0;
+		Solver s(d);
+		setTgv(s);
+		LesDef les;
+		les.model = model;
+		if (model != SgsModel::None)
+			attachLes(s, les);
+		const Grid& g = s.grid();
+		auto sgsDissipation = [&]()
+		{
+			Field nut(g);
+			computeEddyViscosity(les, g, s.u(), s.v(), s.w(), nut);
+			double sum = 0.0;
+			for (int k = 0; k < n; ++k)
+				for (int j = 0; j < n; ++j)
+					for (int i = 0; i < n; ++i)
+					{
+						const Gradient3 gr = cellGradient(g, s.u(), s.v(), s.w(), i, j, k);
+						double ss = 0.0;
+						for (int a = 0; a < 3; ++a)
+							for (int b = 0; b < 3; ++b)
+								ss += 0.25 * (gr[a][b] + gr[b][a]) * (gr[a][b] + gr[b][a]);
+						sum += 2.0 * nut(i, j, k) * ss;
+					}
+			return sum / double(g.cells());
+		};
+		const double dt = 0.002;
+		const double e0 = s.kineticEnergy(), p0 = sgsDissipation();
+		s.step(dt);
+		const double e1 = s.kineticEnergy(), p1 = sgsDissipation();
+		rate = -(e1 - e0) / dt;
+		sgs = 0.5 * (p0 + p1);
+	};
+	double rate, sgs;
+	run(32, SgsModel::None, rate, sgs);
+	EXPECT_LT(std::fabs(rate), 1e-7);  // vs ~1e-3 with a model
+	for (SgsModel model : {SgsModel::Vreman, SgsModel::Wale})
+	{
+		double rate16, sgs16, rate32, sgs32;
+		run(16, model, rate16, sgs16);
+		run(32, model, rate32, sgs32);
+		EXPECT_GT(sgs32, 0.0);
+		EXPECT_NEAR(rate32 / sgs32, 1.0, 0.03) << sgsModelName(model);
+		EXPECT_NEAR(rate16 / sgs16, 1.0, 0.06) << sgsModelName(model);
+		// Delta^2 at a fixed gradient is exact (les_test.cpp); here the discrete gradients change with
+		// h too (O(h^2) = 2-3 % at 16^3, amplified by WALE's invariant ratio): 7.5 % tolerance
+		EXPECT_NEAR(sgs16 / sgs32, 4.0, 0.3) << sgsModelName(model);
+	}
+}
