@@ -118,12 +118,16 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 		double dt = opts.dt;
 		if (dt <= 0.0)
 			dt = solver.adaptiveDt();
-		// land exactly on the window edges so that the averages cover whole rotations
+		// land exactly on the window edges so that the averages cover whole rotations; the last
+		// two steps before an edge share the remainder, so no step is shorter than dt/2 (a tiny
+		// step would turn the previous step's residual slip into a force spike)
 		const double t0 = solver.time();
-		if (t0 < tA && t0 + dt > tA)
-			dt = tA - t0;
-		else if (t0 < tB && t0 + dt > tB)
-			dt = tB - t0;
+		const double edge = t0 < tA ? tA : tB;
+		const double rem = edge - t0;
+		if (rem <= dt)
+			dt = rem;
+		else if (rem < 2.0 * dt)
+			dt = 0.5 * rem;
 		solver.step(dt);
 		++r.steps;
 		const BodyLoads& Ld = ibm.loads(id);
