@@ -122,7 +122,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 		// two steps before an edge share the remainder, so no step is shorter than dt/2 (a tiny
 		// step would turn the previous step's residual slip into a force spike)
 		const double t0 = solver.time();
-		const double edge = t0 < tA ? tA : tB;
+		const double edge = t0 < tA - 1e-9 * dt ? tA : tB;
 		const double rem = edge - t0;
 		if (rem <= dt)
 			dt = rem;
