@@ -340,3 +340,69 @@ TEST(LesInSolver, EnergyBudgetClosesInviscidTaylorGreen)
 		EXPECT_NEAR(sgs16 / sgs32, 4.0, 0.3) << sgsModelName(model);
 	}
 }
+
+// End to end: synthetic turbulence (I = 5 %, L = 0.5 m, U = 5 m/s) enters through the inlet of a
+// 4 m x 1 m x 1 m box (12 cells per metre, periodic sides, convective outflow) and is carried
+// downstream by the central scheme without numerical damping: the rms of u over the cross-section
+// and 1 s < t < 5 s stays within [0.85, 1.2] I U at 1, 2 and 4 L downstream. Measured: 1.074,
+// 1.085, 1.070 (the inlet face itself carries 1.00 I U; the 5-8 % rise just downstream of it is
+// the central scheme's response to the imposed, not quite NS-consistent, inlet field; with QUICK
+// advection it is 4 % at 1 L and decays to 0.96 at 6 L).
+TEST(InflowTurbulenceInSolver, TurbulenceSurvivesDownstream)
+{
+	const double L = 0.5, U = 5.0, I = 0.05;
+	const int n = 12;
+	const double dx = 1.0 / n;
+	InflowTurbulenceDef td;
+	td.mean_velocity_W = {U, 0.0, 0.0};
+	td.intensity = I;
+	td.length_scale = L;
+	td.min_wavelength = 4.0 * dx;
+	td.base_modes = 32;
+	auto gen = std::make_shared<const InflowTurbulence>(td);
+	SolverDef d;
+	d.grid.dim = 3;
+	d.grid.nx = 4 * n;
+	d.grid.ny = d.grid.nz = n;
+	d.grid.lx = 4.0;
+	d.grid.ly = d.grid.lz = 1.0;
+	d.bc[int(Face::YMin)].type = d.bc[int(Face::YMax)].type = BcType::Periodic;
+	d.bc[int(Face::ZMin)].type = d.bc[int(Face::ZMax)].type = BcType::Periodic;
+	d.bc[int(Face::XMin)].type = BcType::Inflow;
+	d.bc[int(Face::XMax)].type = BcType::Outflow;
+	d.bc[int(Face::XMin)].inflow_plane = InflowTurbulence::planeFunction(gen, 0.0);
+	d.nu = 1e-5;
+	d.threads = 1;
+	d.fft_measure = false;
+	Solver s(d);
+	startUniform(s, U);
+	const Grid& g = s.grid();
+	const int stations[3] = {n / 2, n, 2 * n};  // x = 1, 2, 4 L
+	double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
+	long count = 0;
+	const double dt = 0.4 * dx / U;
+	while (s.time() < 5.0)
+	{
+		s.step(dt);
+		if (s.time() < 1.0)
+			continue;  // the initial uniform field leaves the 4 m box in 0.8 s
+		for (int q = 0; q < 3; ++q)
+			for (int k = 0; k < g.nz; ++k)
+				for (int j = 0; j < g.ny; ++j)
+				{
+					const double v = s.u()(stations[q], j, k);
+					sum[q] += v;
+					sum2[q] += v * v;
+				}
+		count += long(g.ny) * g.nz;
+	}
+	for (int q = 0; q < 3; ++q)
+	{
+		const double mean = sum[q] / count;
+		const double rms = std::sqrt(sum2[q] / count - mean * mean) / (I * U);
+		std::printf("  x = %.2f L: rms / (I U) = %.3f\n", g.xf(stations[q]) / L, rms);
+		EXPECT_GT(rms, 0.85) << "station x = " << g.xf(stations[q]) << " m";
+		EXPECT_LT(rms, 1.2) << "station x = " << g.xf(stations[q]) << " m";
+	}
+	EXPECT_LT(s.maxDivergence() * g.dx, 1e-12);
+}
