@@ -346,7 +346,8 @@ TEST(LesInSolver, EnergyBudgetClosesInviscidTaylorGreen)
 // downstream by the central scheme without numerical damping: the rms of u over the cross-section
 // and 1 s < t < 5 s stays within [0.85, 1.2] I U at 1, 2 and 4 L downstream. Measured: 1.074,
 // 1.085, 1.070 (the inlet face itself carries 1.00 I U; the 5-8 % rise just downstream of it is
-// the central scheme's response to the imposed, not quite NS-consistent, inlet field; with QUICK
+// probably the central scheme's response to the imposed inlet field, which is not an NS solution;
+// not investigated further; with QUICK
 // advection it is 4 % at 1 L and decays to 0.96 at 6 L).
 TEST(InflowTurbulenceInSolver, TurbulenceSurvivesDownstream)
 {
