@@ -388,3 +388,35 @@ TEST(IbmSolver, CoarseCylinderShedsAtTheRightStrouhalNumber)
 	EXPECT_GT(clAmp, 0.15);
 	EXPECT_LT(clAmp, 0.6);
 }
+
+// a static obstacle (a 2D building, a Box standing on the no-slip ground) uses the same
+// mechanism: markers on the ground face are allowed, the kernel nodes outside the box are skipped,
+// and the building takes a positive drag of the bluff-body size after the start
+TEST(IbmSolver, BuildingOnTheGroundTakesDrag)
+{
+	SolverDef def = tunnel2d(96, 48, 12.0, 6.0, -4.0, 1.0, 0.01);
+	def.grid.origin_F = {-4.0, 0.0, 0.0};
+	def.bc[2].type = BcType::Wall;  // the ground, y = 0
+	Solver s(def);
+	uniformStart(s, 1.0);
+	ImmersedBoundary ibm = makeImmersedBoundary(s);
+	BodyDef b;
+	b.name = "building";
+	b.shape.kind = ShapeKind::Box;
+	b.shape.size = Eigen::Vector3d(1.0, 1.0, 1.0);
+	b.state.p_GB = Eigen::Vector3d(0.0, 0.5, 0.0);  // bottom face on the ground
+	const int id = ibm.addBody(b);
+	attachToSolver(s, ibm);
+	double cd = 0.0;
+	for (int n = 0; n < 60; ++n)
+	{
+		s.step(0.02);
+		if (n >= 40)
+			cd += 2.0 * ibm.loads(id).F_W.x() / 20.0;
+	}
+	EXPECT_TRUE(std::isfinite(cd));
+	EXPECT_GT(cd, 0.5);
+	EXPECT_LT(cd, 4.0);
+	EXPECT_LT(projectedSlip(s, ibm, id), 0.1);
+	std::printf("building: Cd %.3f, slip %.4f\n", cd, projectedSlip(s, ibm, id));
+}
