@@ -1,11 +1,12 @@
 // wb_fluid plate: a square flat plate normal to a uniform stream (3D; --dim 2 for the 2D strip),
 // LES at high Reynolds number, immersed boundary.
 //
-//   wb_fluid plate [--dim 3|2] [--n 10] [--re 1e5] [--t-end 40] [--t-avg 15]
+//   wb_fluid plate [--dim 3|2] [--n 12|16] [--re 1e5] [--t-end 30|40] [--t-avg 12|15]
 //                  [--thickness 0.0254] [--les vreman|wale|none] [--advection central|quick]
 //                  [--ti 0.01] [--tl 0.5] [--kick 0.1] [--retraction 0.3] [--iterations 3] [--spacing 1]
 //                  [--kernel roma|peskin]
-//                  [--length 14] [--height 7] [--width 7] [--steps K] --out DIR
+//                  [--length 12|24] [--height 6|20] [--width 6] [--steps K] --out DIR
+// (defaults 3D|2D; the 3D defaults are the recorded run E of docs/validation/plate.md)
 //
 // L = W = 1 m, U = 1 m/s, nu = U L / Re, the plate normal along +X (the wind), centred at the
 // origin; box x in [-4, length - 4] L, y in [-height/2, height/2] L, z likewise with width.
@@ -32,14 +33,14 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	const int dim = opts.extraInt("dim", 3);
 	if (dim != 2 && dim != 3)
 		throw InputError("--dim = " + std::to_string(dim) + " is out of range: must be 2 or 3");
-	const int n = opts.n > 0 ? opts.n : (dim == 3 ? 10 : 32);
+	const int n = opts.n > 0 ? opts.n : (dim == 3 ? 12 : 16);
 	const double re = opts.re > 0.0 ? opts.re : 1e5;
 	const double L = 1.0, U = 1.0;
-	const double tEnd = ic::positiveOption(opts, "t-end", 40.0);
-	const double tAvg = opts.extraDouble("t-avg", 15.0);
-	const double length = ic::positiveOption(opts, "length", dim == 3 ? 14.0 : 24.0);
-	const double height = ic::positiveOption(opts, "height", dim == 3 ? 7.0 : 20.0);
-	const double width = ic::positiveOption(opts, "width", 7.0);
+	const double tEnd = ic::positiveOption(opts, "t-end", dim == 3 ? 30.0 : 40.0);
+	const double tAvg = opts.extraDouble("t-avg", dim == 3 ? 12.0 : 15.0);
+	const double length = ic::positiveOption(opts, "length", dim == 3 ? 12.0 : 24.0);
+	const double height = ic::positiveOption(opts, "height", dim == 3 ? 6.0 : 20.0);
+	const double width = ic::positiveOption(opts, "width", 6.0);
 
 	SolverDef def;
 	def.grid.dim = dim;
