@@ -22,14 +22,6 @@ namespace {
 
 using namespace wb;
 
-// one stderr line, whatever the message holds
-std::string oneLine(std::string s)
-{
-	for (char& ch : s)
-		if (ch == '\n' || ch == '\r') ch = ' ';
-	return s;
-}
-
 const Rgb kBlue{31, 90, 180}, kRed{200, 40, 40}, kGreen{20, 140, 60}, kGrey{110, 110, 110}, kOrange{230, 120, 0};
 
 Canvas flightPlot(const FlightConfig& c, const FlightResult& r)
@@ -194,13 +186,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-	try {
-		return run(argc, argv);
-	} catch (const wb::InputError& e) {
-		std::cerr << "wb_flight: " << oneLine(e.what()) << "\n";
-		return 2;
-	} catch (const std::exception& e) {
-		std::cerr << "wb_flight: unexpected error: " << oneLine(e.what()) << "\n";
-		return 1;
-	}
+	return wb::runToolMain("wb_flight", run, argc, argv);
 }

@@ -25,13 +25,6 @@ namespace {
 
 using namespace wb;
 
-std::string oneLine(std::string s)
-{
-	for (char& ch : s)
-		if (ch == '\n' || ch == '\r') ch = ' ';
-	return s;
-}
-
 // the town: three box buildings; plates start from the roofs of the first two
 std::vector<BuildingDef> town()
 {
@@ -449,23 +442,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-	try
-	{
-		return run(argc, argv);
-	}
-	catch (const wb::InputError& e)
-	{
-		std::cerr << "wb_scene: " << oneLine(e.what()) << "\n";
-		return 2;
-	}
-	catch (const wb::SimulationError& e)
-	{
-		std::cerr << "wb_scene: simulation stopped: " << oneLine(e.what()) << "\n";
-		return 2;
-	}
-	catch (const std::exception& e)
-	{
-		std::cerr << "wb_scene: unexpected error: " << oneLine(e.what()) << "\n";
-		return 1;
-	}
+	return wb::runToolMain("wb_scene", run, argc, argv);
 }

@@ -24,21 +24,14 @@
 #include "flight.h"
 #include "json.h"
 #include "plot.h"
+#include "windborne/dimensionless.h"
 #include "windborne/errors.h"
 
 namespace {
 
 using namespace wb;
 
-constexpr double kG = 9.81;  // [m/s^2]
 const double kKtTargets[4] = {2.0, 4.0, 6.0, 8.0};
-
-std::string oneLine(std::string s)
-{
-	for (char& ch : s)
-		if (ch == '\n' || ch == '\r') ch = ' ';
-	return s;
-}
 
 // rows of a flight up to and including the impact state (the post-contact row is dropped)
 std::vector<const FlightRow*> flightRows(const FlightResult& r)
@@ -309,7 +302,7 @@ int run(int argc, char** argv)
 		Json f = Json::object();
 		f.set("alpha0", cs[i].alpha0_deg);
 		f.set("flight_time", rs[i].flight_time);
-		f.set("t_star", kG * rs[i].flight_time / cs[i].wind);
+		f.set("t_star", kGravity * rs[i].flight_time / cs[i].wind);
 		f.set("Kt_star_end", ktStar(rs[i].flight_time, rs[i], cs[i]));
 		f.set("Kx_star_end", finalKx(rs[i], cs[i]));
 		f.set("mode", Json(rs[i].flight_mode));
@@ -357,13 +350,5 @@ int run(int argc, char** argv)
 
 int main(int argc, char** argv)
 {
-	try {
-		return run(argc, argv);
-	} catch (const wb::InputError& e) {
-		std::cerr << "wb_sweep: " << oneLine(e.what()) << "\n";
-		return 2;
-	} catch (const std::exception& e) {
-		std::cerr << "wb_sweep: unexpected error: " << oneLine(e.what()) << "\n";
-		return 1;
-	}
+	return wb::runToolMain("wb_sweep", run, argc, argv);
 }

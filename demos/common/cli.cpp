@@ -1,5 +1,7 @@
 #include "cli.h"
 
+#include <iostream>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -234,6 +236,34 @@ std::string CommandLine::usage() const
 	}
 	os << "  --help                    print this text and exit\n";
 	return os.str();
+}
+
+namespace {
+
+// one stderr line, whatever the message holds
+std::string oneLine(std::string s)
+{
+	for (char& ch : s)
+		if (ch == '\n' || ch == '\r') ch = ' ';
+	return s;
+}
+
+}  // namespace
+
+int runToolMain(const char* program, int (*fn)(int, char**), int argc, char** argv)
+{
+	try {
+		return fn(argc, argv);
+	} catch (const InputError& e) {
+		std::cerr << program << ": " << oneLine(e.what()) << "\n";
+		return 2;
+	} catch (const SimulationError& e) {
+		std::cerr << program << ": simulation stopped: " << oneLine(e.what()) << "\n";
+		return 2;
+	} catch (const std::exception& e) {
+		std::cerr << program << ": unexpected error: " << oneLine(e.what()) << "\n";
+		return 1;
+	}
 }
 
 }  // namespace wb

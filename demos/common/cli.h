@@ -40,6 +40,11 @@ double parseNumber(const std::string& option, const std::string& text);
 // Parses `text` as a base-10 integer (no fraction, no exponent, fits in long).
 long parseInteger(const std::string& option, const std::string& text);
 
+// The main() of every windborne tool: returns fn(argc, argv). A wb::InputError, or a
+// wb::SimulationError (a guard stopped the run), prints "<program>: <message>" as one stderr line
+// and returns 2; any other exception prints "<program>: unexpected error: ..." and returns 1.
+int runToolMain(const char* program, int (*fn)(int, char**), int argc, char** argv);
+
 // Throws InputError "--<option> = <value> <unit> is out of range: <range>" unless r contains v.
 void requireInRange(const std::string& option, double value, const Range& r, const std::string& unit = "");
 
