@@ -68,9 +68,7 @@ WB_FLUID_CASE(runCavity, "cavity",
 	d.cfl = opts.extraDouble("cfl", 0.5);
 	d.implicit_viscosity = opts.extraInt("implicit", 0) != 0;
 	{
-		const std::string adv = opts.extraString("advection", "central");
-		if (adv != "central" && adv != "quick")
-			throw std::invalid_argument("--advection = '" + adv + "' is not a scheme: must be central or quick");
+		const std::string adv = opts.extraChoice("advection", "central", {"central", "quick"});
 		d.advection = adv == "quick" ? Advection::Quick : Advection::Central;
 	}
 	d.threads = opts.threads;

@@ -82,9 +82,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 	else
 		ic::uniformStart(solver, U);
 
-	IbmParams ip;
-	ip.iterations = opts.extraInt("iterations", 3);
-	ip.kernel = opts.extraString("kernel", "roma") == "peskin" ? DeltaKernel::Peskin4 : DeltaKernel::Roma3;
+	IbmParams ip = ic::ibmParamsFromOptions(opts);
 	ImmersedBoundary ibm = makeImmersedBoundary(solver, ip);
 	BodyDef body;
 	body.name = "cylinder";

@@ -72,6 +72,20 @@ struct FluidCaseOptions
 			throw std::invalid_argument("--" + key + " = '" + extraString(key, "") + "' is not an integer");
 		return int(v);
 	}
+	// one of `allowed`; throws std::invalid_argument naming the option, the value and the choices
+	std::string extraChoice(const std::string& key, const std::string& fallback,
+	                        const std::vector<std::string>& allowed) const
+	{
+		const std::string v = extraString(key, fallback);
+		std::string list;
+		for (const std::string& a : allowed)
+		{
+			if (a == v)
+				return v;
+			list += (list.empty() ? "" : ", ") + a;
+		}
+		throw std::invalid_argument("--" + key + " = '" + v + "' is out of range: must be one of " + list);
+	}
 	std::string path(const std::string& file) const { return out + "/" + file; }
 };
 

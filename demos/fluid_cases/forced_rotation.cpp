@@ -79,9 +79,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	def.nu = U * L / re;
 	def.rho = 1.0;
 	def.threads = opts.threads;
-	const std::string adv = opts.extraString("advection", "central");
-	if (adv != "central" && adv != "quick")
-		throw InputError("--advection = '" + adv + "' is out of range: must be central or quick");
+	const std::string adv = opts.extraChoice("advection", "central", {"central", "quick"});
 	def.advection = adv == "quick" ? Advection::Quick : Advection::Central;
 	Solver solver(def);
 	LesDef les;
@@ -89,10 +87,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	attachLes(solver, les);
 	ic::uniformStart(solver, U);
 
-	IbmParams ip;
-	ip.iterations = opts.extraInt("iterations", ip.iterations);
-	ip.spacingFactor = opts.extraDouble("spacing", ip.spacingFactor);
-	ip.kernel = opts.extraString("kernel", "roma") == "peskin" ? DeltaKernel::Peskin4 : DeltaKernel::Roma3;
+	IbmParams ip = ic::ibmParamsFromOptions(opts);
 	ImmersedBoundary ibm = makeImmersedBoundary(solver, ip);
 	BodyDef body;
 	body.name = "plate";

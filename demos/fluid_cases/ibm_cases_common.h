@@ -31,6 +31,17 @@ inline void tunnelBoundaries(wb::fluid::SolverDef& def, double U)
 	def.bc[1].type = BcType::Outflow;
 }
 
+// --iterations, --spacing and --kernel roma|peskin of the immersed-body cases
+inline wb::fluid::IbmParams ibmParamsFromOptions(const FluidCaseOptions& opts)
+{
+	wb::fluid::IbmParams ip;
+	ip.iterations = opts.extraInt("iterations", ip.iterations);
+	ip.spacingFactor = opts.extraDouble("spacing", ip.spacingFactor);
+	ip.kernel = opts.extraChoice("kernel", "roma", {"roma", "peskin"}) == "peskin" ? wb::fluid::DeltaKernel::Peskin4
+	                                                                                 : wb::fluid::DeltaKernel::Roma3;
+	return ip;
+}
+
 // initial condition: the uniform stream everywhere, projected
 inline void uniformStart(wb::fluid::Solver& s, double U)
 {
