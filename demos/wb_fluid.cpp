@@ -180,8 +180,15 @@ int main(int argc, char** argv)
 		std::printf("%s", out.json().c_str());
 		return 0;
 	}
+	catch (const std::invalid_argument& e)
+	{
+		// bad input (wb::fluid::InputError, wb::InputError, option parsing): exit 2, as every tool
+		std::fprintf(stderr, "wb_fluid: %s\n", e.what());
+		return 2;
+	}
 	catch (const std::exception& e)
 	{
+		// the run itself failed (divergence or NaN guard, I/O)
 		std::fprintf(stderr, "wb_fluid: %s\n", e.what());
 		return 1;
 	}

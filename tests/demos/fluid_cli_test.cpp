@@ -83,19 +83,19 @@ TEST(FluidCli, BadInputIsAClearError)
 {
 	TempDir dir("wb_fluid_bad");
 	auto r = runTool("wb_fluid", {"cavity", "--n", "1", "--out", dir.path()}, dir);
-	EXPECT_EQ(r.exitCode, 1);
+	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("--n = 1 is out of range: must be an integer in [2, 100000]"), std::string::npos) << r.err;
 	r = runTool("wb_fluid", {"no-such-case", "--out", dir.path()}, dir);
 	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("unknown case 'no-such-case'"), std::string::npos) << r.err;
 	r = runTool("wb_fluid", {"cavity", "--n", "8"}, dir);
-	EXPECT_EQ(r.exitCode, 1);
+	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("--out DIR is required"), std::string::npos) << r.err;
 	r = runTool("wb_fluid", {"taylor-green", "--dim", "4", "--out", dir.path()}, dir);
-	EXPECT_EQ(r.exitCode, 1);
+	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("--dim = 4 is out of range"), std::string::npos) << r.err;
 	r = runTool("wb_fluid", {"cavity", "--n", "16", "--dt", "1", "--steps", "2", "--out", dir.path()}, dir);
-	EXPECT_EQ(r.exitCode, 1);
+	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("dt = 1 s is above the stability limit"), std::string::npos) << r.err;
 	EXPECT_TRUE(dir.entries().empty() || readText(dir.file("summary.json")).empty());
 }
