@@ -23,20 +23,8 @@ namespace {
 
 using test::WorldTestContext;
 using test::WorldTestOptions;
-
-WorldTestOptions noGround()
-{
-	WorldTestOptions o;
-	o.ground = false;
-	return o;
-}
-
-PlateDef plateAt(const btVector3& x_WP)
-{
-	PlateDef def;
-	def.x_WP = x_WP;
-	return def;
-}
+using test::noGround;
+using test::plateAt;
 
 bool sameBits(const btVector3& a, const btVector3& b)
 {

@@ -25,20 +25,8 @@ using test::ConstantWind;
 using test::LinearDragModel;
 using test::WorldTestContext;
 using test::WorldTestOptions;
-
-WorldTestOptions noGround()
-{
-	WorldTestOptions o;
-	o.ground = false;
-	return o;
-}
-
-PlateDef plateAt(const btVector3& x_WP)
-{
-	PlateDef def;
-	def.x_WP = x_WP;
-	return def;
-}
+using test::noGround;
+using test::plateAt;
 
 // Semi-implicit Euler with a constant acceleration a from rest-state (x0, v0) after n steps of dt:
 // v_n = v0 + n a dt, x_n = x0 + n dt v0 + a dt^2 n (n + 1) / 2 (bullet-notes 1.2).

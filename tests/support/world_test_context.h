@@ -88,6 +88,22 @@ struct WorldTestOptions {
 	bool install = true;                      // install() the plugin (pre-tick slot + action)
 };
 
+// the options of a world without the ground plane
+inline WorldTestOptions noGround()
+{
+	WorldTestOptions o;
+	o.ground = false;
+	return o;
+}
+
+// the default plate (the seed's reference plate) with its centroid at x_WP [m]
+inline PlateDef plateAt(const btVector3& x_WP)
+{
+	PlateDef def;
+	def.x_WP = x_WP;
+	return def;
+}
+
 class WorldTestContext {
 public:
 	// model == nullptr: no aerodynamic load; wind == nullptr: still air.
