@@ -76,15 +76,9 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	}
 	def.grid.origin_F = {-up * L, -half * L, dim == 3 ? -halfZ * L : 0.0};
 	ic::tunnelBoundaries(def, U);
-	def.nu = U * L / re;
-	def.rho = 1.0;
-	def.threads = opts.threads;
-	const std::string adv = opts.extraChoice("advection", "central", {"central", "quick"});
-	def.advection = adv == "quick" ? Advection::Quick : Advection::Central;
+	ic::lesTunnelSettings(def, opts, U, L, re);
 	Solver solver(def);
-	LesDef les;
-	les.model = sgsModelFromName(opts.extraString("les", "vreman"));
-	attachLes(solver, les);
+	ic::attachLesFromOptions(solver, opts);
 	ic::uniformStart(solver, U);
 
 	IbmParams ip = ic::ibmParamsFromOptions(opts);

@@ -8,6 +8,7 @@
 
 #include "windborne/fluid/ibm.h"
 #include "windborne/fluid/io.h"
+#include "windborne/fluid/les.h"
 #include "windborne/fluid/solver.h"
 
 #include <algorithm>
@@ -40,6 +41,27 @@ inline wb::fluid::IbmParams ibmParamsFromOptions(const FluidCaseOptions& opts)
 	ip.kernel = opts.extraChoice("kernel", "roma", {"roma", "peskin"}) == "peskin" ? wb::fluid::DeltaKernel::Peskin4
 	                                                                                 : wb::fluid::DeltaKernel::Roma3;
 	return ip;
+}
+
+// the fluid settings of the LES tunnel cases (plate, forced-rotation): nu = U L / Re, rho = 1,
+// --threads, --advection central|quick (returned, for the summary)
+inline std::string lesTunnelSettings(wb::fluid::SolverDef& def, const FluidCaseOptions& opts, double U, double L,
+                                     double re)
+{
+	def.nu = U * L / re;
+	def.rho = 1.0;
+	def.threads = opts.threads;
+	const std::string adv = opts.extraChoice("advection", "central", {"central", "quick"});
+	def.advection = adv == "quick" ? wb::fluid::Advection::Quick : wb::fluid::Advection::Central;
+	return adv;
+}
+
+// --les vreman|wale|none (default vreman) attached to the solver
+inline void attachLesFromOptions(wb::fluid::Solver& solver, const FluidCaseOptions& opts)
+{
+	wb::fluid::LesDef les;
+	les.model = wb::fluid::sgsModelFromName(opts.extraString("les", "vreman"));
+	wb::fluid::attachLes(solver, les);
 }
 
 // initial condition: the uniform stream everywhere, projected

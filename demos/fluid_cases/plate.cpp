@@ -72,15 +72,9 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 		turbulence = std::make_shared<InflowTurbulence>(td);
 		def.bc[0].inflow_plane = InflowTurbulence::planeFunction(turbulence, def.grid.origin_F.x);
 	}
-	def.nu = U * L / re;
-	def.rho = 1.0;
-	def.threads = opts.threads;
-	const std::string adv = opts.extraChoice("advection", "central", {"central", "quick"});
-	def.advection = adv == "quick" ? Advection::Quick : Advection::Central;
+	const std::string adv = ic::lesTunnelSettings(def, opts, U, L, re);
 	Solver solver(def);
-	LesDef les;
-	les.model = sgsModelFromName(opts.extraString("les", "vreman"));
-	attachLes(solver, les);
+	ic::attachLesFromOptions(solver, opts);
 	ic::uniformStart(solver, U);
 
 	IbmParams ip = ic::ibmParamsFromOptions(opts);
