@@ -56,12 +56,13 @@ inline std::string lesTunnelSettings(wb::fluid::SolverDef& def, const FluidCaseO
 	return adv;
 }
 
-// --les vreman|wale|none (default vreman) attached to the solver
-inline void attachLesFromOptions(wb::fluid::Solver& solver, const FluidCaseOptions& opts)
+// --les vreman|wale|none (default vreman) attached to the solver; returns the definition used
+inline wb::fluid::LesDef attachLesFromOptions(wb::fluid::Solver& solver, const FluidCaseOptions& opts)
 {
 	wb::fluid::LesDef les;
 	les.model = wb::fluid::sgsModelFromName(opts.extraString("les", "vreman"));
 	wb::fluid::attachLes(solver, les);
+	return les;
 }
 
 // initial condition: the uniform stream everywhere, projected

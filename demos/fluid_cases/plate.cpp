@@ -74,7 +74,7 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	}
 	const std::string adv = ic::lesTunnelSettings(def, opts, U, L, re);
 	Solver solver(def);
-	ic::attachLesFromOptions(solver, opts);
+	const LesDef les = ic::attachLesFromOptions(solver, opts);
 	ic::uniformStart(solver, U);
 
 	IbmParams ip = ic::ibmParamsFromOptions(opts);
