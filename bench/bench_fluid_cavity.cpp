@@ -15,7 +15,7 @@
 // 2. Accuracy: both codes run to --steady-time on a --steady-n grid (icoFoam at dt = 0.51 / n; ours
 //    at the same fixed dt with the Crank-Nicolson viscous term, or adaptive at CFL 0.5 with the
 //    explicit one, --viscous explicit); max |u - u_Ghia| on x = 0.5 and max |v - v_Ghia| on y = 0.5 over the
-//    interior points of Ghia, Ghia & Shin (1982) Tables I and II (Re 100, 400, 1000; copied from
+//    interior points of Ghia, Ghia & Shin (1982) Tables I and II (Re 100, 400, 1000; demos/common/ghia1982.h, from
 //    ../shared/reference/fluid-benchmarks.md C.2). Both codes are post-processed identically from
 //    cell-centred velocities at fourth order (centreline() below: 4-point midpoint formula across
 //    the line, cubic Lagrange interpolation along it through the cell centres and the wall values),
@@ -27,6 +27,7 @@
 #include "windborne/fluid/solver.h"
 
 #include "atomic_file.h"
+#include "ghia1982.h"
 #include "process_clock.h"
 
 #include <algorithm>
@@ -46,28 +47,6 @@
 using namespace wb::fluid;
 
 namespace {
-
-// Ghia, Ghia & Shin (1982), Tables I and II, via fluid-benchmarks.md C.2. Interior points only.
-// u on x = 0.5: y, Re 100, Re 400, Re 1000
-const double kGhiaU[][4] = {
-	{0.9766, 0.84123, 0.75837, 0.65928}, {0.9688, 0.78871, 0.68439, 0.57492},
-	{0.9609, 0.73722, 0.61756, 0.51117}, {0.9531, 0.68717, 0.55892, 0.46604},
-	{0.8516, 0.23151, 0.29093, 0.33304}, {0.7344, 0.00332, 0.16256, 0.18719},
-	{0.6172, -0.13641, 0.02135, 0.05702}, {0.5000, -0.20581, -0.11477, -0.06080},
-	{0.4531, -0.21090, -0.17119, -0.10648}, {0.2813, -0.15662, -0.32726, -0.27805},
-	{0.1719, -0.10150, -0.24299, -0.38289}, {0.1016, -0.06434, -0.14612, -0.29730},
-	{0.0703, -0.04775, -0.10338, -0.22220}, {0.0625, -0.04192, -0.09266, -0.20196},
-	{0.0547, -0.03717, -0.08186, -0.18109}};
-// v on y = 0.5: x, Re 100, Re 400, Re 1000 (Re 400 at x = 0.9063 is the known misprint: NaN)
-const double kGhiaV[][4] = {
-	{0.9688, -0.05906, -0.12146, -0.21388}, {0.9609, -0.07391, -0.15663, -0.27669},
-	{0.9531, -0.08864, -0.19254, -0.33714}, {0.9453, -0.10313, -0.22847, -0.39188},
-	{0.9063, -0.16914, NAN, -0.51550}, {0.8594, -0.22445, -0.44993, -0.42665},
-	{0.8047, -0.24533, -0.38598, -0.31966}, {0.5000, 0.05454, 0.05186, 0.02526},
-	{0.2344, 0.17527, 0.30174, 0.32235}, {0.2266, 0.17507, 0.30203, 0.33075},
-	{0.1563, 0.16077, 0.28124, 0.37095}, {0.0938, 0.12317, 0.22965, 0.32627},
-	{0.0781, 0.10890, 0.20920, 0.30353}, {0.0703, 0.10091, 0.19713, 0.29012},
-	{0.0625, 0.09233, 0.18360, 0.27485}};
 
 // cell-centred velocity of an n x n cavity, index i + n j
 struct CellField
@@ -138,29 +117,20 @@ void writeProfiles(const std::string& out, const std::string& suffix, const Cell
 	wb::writeFileAtomically(out + "/cavity_cells" + suffix + ".csv", fld.str());
 }
 
-int reColumn(double re)
-{
-	if (re == 100.0)
-		return 1;
-	if (re == 400.0)
-		return 2;
-	if (re == 1000.0)
-		return 3;
-	return 0;
-}
-
 void ghiaError(const CellField& f, double re, double& eu, double& ev)
 {
-	const int col = reColumn(re);
+	namespace ghia = wb::ghia1982;
+	const int table = ghia::tableIndex(re);
 	eu = ev = NAN;
-	if (col == 0)
+	if (table < 0)
 		return;
 	eu = ev = 0.0;
-	for (const auto& r : kGhiaU)
-		eu = std::max(eu, std::fabs(centreline(f, 0, r[0]) - r[col]));
-	for (const auto& r : kGhiaV)
-		if (!std::isnan(r[col]))
-			ev = std::max(ev, std::fabs(centreline(f, 1, r[0]) - r[col]));
+	for (int q = 0; q < ghia::kPoints; ++q)
+	{
+		eu = std::max(eu, std::fabs(centreline(f, 0, ghia::kY[q]) - ghia::kU[table][q]));
+		if (ghia::vUsable(table, q))
+			ev = std::max(ev, std::fabs(centreline(f, 1, ghia::kX[q]) - ghia::kV[table][q]));
+	}
 }
 
 // max difference of two solutions' centre-line profiles (axis as in centreline()), at 401 points

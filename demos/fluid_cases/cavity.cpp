@@ -3,6 +3,7 @@
 // v_centerline.csv (x, v at y = 0.5), ghia.csv and the max deviation from Ghia, Ghia & Shin (1982).
 #include "box_cases_common.h"
 #include "fluid_case.h"
+#include "ghia1982.h"
 
 #include "windborne/fluid/io.h"
 #include "windborne/fluid/solver.h"
@@ -15,29 +16,7 @@ namespace {
 
 using namespace wb::fluid;
 namespace box = wb::fluid_cases::box;
-
-// Ghia, Ghia & Shin, J. Comput. Phys. 48, 387-411 (1982), Tables I and II, as transcribed in
-// fluid-benchmarks.md C.2 (interior points only; the wall values are trivially 0 and 1).
-const double kGhiaY[] = {0.9766, 0.9688, 0.9609, 0.9531, 0.8516, 0.7344, 0.6172, 0.5000, 0.4531, 0.2813, 0.1719,
-	0.1016, 0.0703, 0.0625, 0.0547};
-const double kGhiaU[3][15] = {
-	{0.84123, 0.78871, 0.73722, 0.68717, 0.23151, 0.00332, -0.13641, -0.20581, -0.21090, -0.15662, -0.10150, -0.06434,
-		-0.04775, -0.04192, -0.03717},  // Re 100
-	{0.75837, 0.68439, 0.61756, 0.55892, 0.29093, 0.16256, 0.02135, -0.11477, -0.17119, -0.32726, -0.24299, -0.14612,
-		-0.10338, -0.09266, -0.08186},  // Re 400
-	{0.65928, 0.57492, 0.51117, 0.46604, 0.33304, 0.18719, 0.05702, -0.06080, -0.10648, -0.27805, -0.38289, -0.29730,
-		-0.22220, -0.20196, -0.18109},  // Re 1000
-};
-const double kGhiaX[] = {0.9688, 0.9609, 0.9531, 0.9453, 0.9063, 0.8594, 0.8047, 0.5000, 0.2344, 0.2266, 0.1563,
-	0.0938, 0.0781, 0.0703, 0.0625};
-const double kGhiaV[3][15] = {
-	{-0.05906, -0.07391, -0.08864, -0.10313, -0.16914, -0.22445, -0.24533, 0.05454, 0.17527, 0.17507, 0.16077, 0.12317,
-		0.10890, 0.10091, 0.09233},  // Re 100
-	{-0.12146, -0.15663, -0.19254, -0.22847, -0.23827, -0.44993, -0.38598, 0.05186, 0.30174, 0.30203, 0.28124, 0.22965,
-		0.20920, 0.19713, 0.18360},  // Re 400 (x = 0.9063 is the table's known inconsistency: skipped)
-	{-0.21388, -0.27669, -0.33714, -0.39188, -0.51550, -0.42665, -0.31966, 0.02526, 0.32235, 0.33075, 0.37095, 0.32627,
-		0.30353, 0.29012, 0.27485},  // Re 1000
-};
+namespace ghia = wb::ghia1982;
 
 }  // namespace
 
@@ -65,7 +44,7 @@ WB_FLUID_CASE(runCavity, "cavity",
 	const Grid& g = s.grid();
 
 	std::vector<double> prevU, prevV;
-	box::StepClock clock;
+	wb::fluid_cases::StepClock clock;
 	double residual = -1.0;
 	long steps = 0;
 	const long check = 50;
@@ -116,7 +95,7 @@ WB_FLUID_CASE(runCavity, "cavity",
 	writeCsv(opts.path("u_centerline.csv"), {"y", "u"}, urows);
 	writeCsv(opts.path("v_centerline.csv"), {"x", "v"}, vrows);
 
-	int table = re == 100.0 ? 0 : (re == 400.0 ? 1 : (re == 1000.0 ? 2 : -1));
+	const int table = ghia::tableIndex(re);
 	result.set("re", re);
 	result.set("n", double(n));
 	result.set("cells", double(g.cells()));
@@ -131,17 +110,16 @@ WB_FLUID_CASE(runCavity, "cavity",
 	{
 		double du = 0.0, dv = 0.0;
 		std::vector<std::vector<double>> rows;
-		for (int q = 0; q < 15; ++q)
+		for (int q = 0; q < ghia::kPoints; ++q)
 		{
-			const double pu[3] = {0.5, kGhiaY[q], 0.0}, pv[3] = {kGhiaX[q], 0.5, 0.0};
+			const double pu[3] = {0.5, ghia::kY[q], 0.0}, pv[3] = {ghia::kX[q], 0.5, 0.0};
 			double a[3], b[3];
 			s.sampleVelocity(pu, a, 1);
 			s.sampleVelocity(pv, b, 1);
-			du = std::max(du, std::fabs(a[0] - kGhiaU[table][q]));
-			const bool skip = table == 1 && q == 4;  // Re 400, x = 0.9063 (C.2 footnote)
-			if (!skip)
-				dv = std::max(dv, std::fabs(b[1] - kGhiaV[table][q]));
-			rows.push_back({kGhiaY[q], a[0], kGhiaU[table][q], kGhiaX[q], b[1], kGhiaV[table][q]});
+			du = std::max(du, std::fabs(a[0] - ghia::kU[table][q]));
+			if (ghia::vUsable(table, q))
+				dv = std::max(dv, std::fabs(b[1] - ghia::kV[table][q]));
+			rows.push_back({ghia::kY[q], a[0], ghia::kU[table][q], ghia::kX[q], b[1], ghia::kV[table][q]});
 		}
 		writeCsv(opts.path("ghia.csv"), {"y", "u", "u_ghia", "x", "v", "v_ghia"}, rows);
 		result.set("ghia_max_du", du);

@@ -98,7 +98,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 
 	const double q = 0.5 * def.rho * U * U;
 	std::vector<double> t, cd, cl, slip;
-	ic::Stopwatch clock;
+	wb::fluid_cases::StepClock clock;
 	long steps = 0;
 	bool spinning = spinUntil > 0.0;
 	while (opts.steps >= 0 ? steps < opts.steps : solver.time() < tEnd)
@@ -110,7 +110,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 			ibm.updateBody(id, s);
 			spinning = false;
 		}
-		solver.step(opts.dt);
+		clock.time([&] { solver.step(opts.dt); });
 		++steps;
 		const BodyLoads& L = ibm.loads(id);
 		t.push_back(solver.time());
@@ -118,8 +118,6 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 		cl.push_back(L.F_W.y() / (q * D));
 		slip.push_back(L.slipAfter / U);
 	}
-	const double wall = clock.seconds();
-	const double cpu = clock.cpuSeconds();
 
 	// averages over whole lift cycles in the second half of the run
 	const double tAvg = t.empty() ? 0.0 : 0.5 * t.back();
@@ -162,8 +160,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 
 	result.set("cells", double(solver.grid().cells()));
 	result.set("steps", double(steps));
-	result.set("wall_seconds", wall);
-	ic::setCpu(result, cpu, double(solver.grid().cells()) * double(steps));
+	clock.report(result, double(solver.grid().cells()), steps);
 	result.set("cd_mean", cdMean);
 	result.set("cl_amplitude", clAmp);
 	result.set("strouhal", st);

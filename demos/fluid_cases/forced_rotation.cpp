@@ -37,7 +37,7 @@ struct RotationResult
 	double cycles = 0.0;
 	long steps = 0;
 	std::size_t cells = 0;
-	double wall = 0.0, cpu = 0.0;
+	wb::fluid_cases::StepClock clock;  // the solver steps only
 	double slipMax = 0.0;
 	std::vector<double> t, cd, cl, cm;
 };
@@ -100,7 +100,6 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	const double q = 0.5 * def.rho * U * U;
 	RotationResult r;
 	r.omegaStar = omegaStar;
-	ic::Stopwatch clock;
 	double sw = 0.0, s[6] = {0, 0, 0, 0, 0, 0};
 	while (opts.steps >= 0 ? r.steps < opts.steps : solver.time() < tB - 1e-12)
 	{
@@ -117,7 +116,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 			dt = rem;
 		else if (rem < 2.0 * dt)
 			dt = 0.5 * rem;
-		solver.step(dt);
+		r.clock.time([&] { solver.step(dt); });
 		++r.steps;
 		const BodyLoads& Ld = ibm.loads(id);
 		const double c[3] = {Ld.F_W.x() / (q * A), Ld.F_W.y() / (q * A), Ld.M_W.z() / (q * A * L)};
@@ -138,8 +137,6 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 			r.slipMax = std::max(r.slipMax, Ld.slipAfter / U);
 		}
 	}
-	r.wall = clock.seconds();
-	r.cpu = clock.cpuSeconds();
 	r.cells = solver.grid().cells();
 	r.cycles = sw / period;
 	if (sw > 0.0)
@@ -199,8 +196,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		                {"C_D", "C_L", "C_M"}, "t U / L", r.t.empty() ? 0.0 : 0.25 * r.t.back());
 		result.set("cells", double(r.cells));
 		result.set("steps", double(r.steps));
-		result.set("wall_seconds", r.wall);
-		ic::setCpu(result, r.cpu, double(r.cells) * double(r.steps));
+		r.clock.report(result, double(r.cells), r.steps);
 		result.set("omega_star", r.omegaStar);
 		result.set("cd_mean", r.cdMean);
 		result.set("cl_mean", r.clMean);
@@ -215,7 +211,8 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	const std::vector<double> list =
 	    parseList(opts.extraString("omega-list", "0.1,0.25,0.4,0.55,0.7,0.85,1.0,1.2,1.5,2.0,2.5"));
 	std::vector<std::vector<double>> table, signedRows;
-	double wall = 0.0, cpu = 0.0, cellSteps = 0.0;
+	wb::fluid_cases::StepClock clock;
+	double cellSteps = 0.0;
 	long steps = 0;
 	std::size_t cells = 0;
 	std::vector<double> ws, cds, cls, cms, cdr, clr, cmr;
@@ -223,7 +220,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	{
 		const RotationResult r = runOne(opts, w);
 		std::fprintf(stderr, "forced-rotation omega* = %.3f: CD %.3f CL %.3f CM %.4f (rms %.3f %.3f %.4f), %ld steps, %.1f s\n",
-		             w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.steps, r.wall);
+		             w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.steps, r.clock.wall());
 		// qs-models.md section 4 columns (s = sgn omega = +1 here)
 		table.push_back({w, r.cdMean, -r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms});
 		signedRows.push_back({w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.cycles, double(r.steps)});
@@ -234,8 +231,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		cdr.push_back(r.cdRms);
 		clr.push_back(r.clRms);
 		cmr.push_back(r.cmRms);
-		wall += r.wall;
-		cpu += r.cpu;
+		clock.add(r.clock);
 		steps += r.steps;
 		cells = r.cells;
 		cellSteps += double(r.cells) * double(r.steps);
@@ -258,10 +254,9 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		}
 	result.set("cells", double(cells));
 	result.set("steps", double(steps));
-	result.set("wall_seconds", wall);
-	ic::setCpu(result, cpu, cellSteps);
+	wb::fluid_cases::reportCost(result, clock.wall(), clock.cpu(), cellSteps);
 	// the driver's ns_per_cell_step uses cells * steps of the last run; this is the sweep's own
-	result.set("sweep_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * wall / cellSteps : std::nan(""));
+	result.set("sweep_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * clock.wall() / cellSteps : std::nan(""));
 	result.set("cm_zero_omega_star", zero);
 	std::string arr = "[";
 	for (std::size_t k = 0; k < ws.size(); ++k)

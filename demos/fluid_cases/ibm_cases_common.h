@@ -5,7 +5,7 @@
 
 #include "fluid_case.h"
 #include "plot.h"
-#include "process_clock.h"
+#include "step_clock.h"
 
 #include "windborne/fluid/ibm.h"
 #include "windborne/fluid/io.h"
@@ -106,29 +106,6 @@ inline std::vector<double> upCrossings(const std::vector<double>& t, const std::
 			out.push_back(t[i - 1] + (t[i] - t[i - 1]) * (-a) / (b - a));
 	}
 	return out;
-}
-
-// the stepping loop's wall clock and process CPU time (all threads; the machine is shared, so
-// the CPU figure is the fairer cost measure)
-class Stopwatch
-{
-public:
-	Stopwatch() : m_t0(wb::wallSeconds()), m_c0(wb::processCpuSeconds()) {}
-	// wall-clock seconds since construction [s]
-	double seconds() const { return wb::wallSeconds() - m_t0; }
-	// process CPU seconds (all threads) since construction [s]
-	double cpuSeconds() const { return wb::processCpuSeconds() - m_c0; }
-
-private:
-	double m_t0;  // [s]
-	double m_c0;  // [s]
-};
-
-// cpu_seconds and cpu_ns_per_cell_step figures
-inline void setCpu(FluidCaseResult& result, double cpu, double cellSteps)
-{
-	result.set("cpu_seconds", cpu);
-	result.set("cpu_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * cpu / cellSteps : std::nan(""));
 }
 
 // a time-history plot of several coefficient series into a PNG file

@@ -93,7 +93,7 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	const double A = dim == 3 ? L * L : L;
 	const double q = 0.5 * def.rho * U * U;
 	std::vector<double> t, cd, cl, cs, h;
-	ic::Stopwatch clock;
+	wb::fluid_cases::StepClock clock;
 	long steps = 0;
 	double slipMax = 0.0;
 	// start-up kick: the plate pitches about +Z to kick angle 0.1 rad (w = kick rad/s for 1 s) and
@@ -123,7 +123,7 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 		double dt = opts.dt > 0.0 ? opts.dt : solver.adaptiveDt();
 		if (phase < 2 && solver.time() + dt > tk[phase])
 			dt = tk[phase] - solver.time();
-		solver.step(dt);
+		clock.time([&] { solver.step(dt); });
 		++steps;
 		const BodyLoads& Ld = ibm.loads(id);
 		t.push_back(solver.time());
@@ -134,8 +134,6 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 		if (solver.time() > tAvg)
 			slipMax = std::max(slipMax, Ld.slipAfter / U);
 	}
-	const double wall = clock.seconds();
-	const double cpu = clock.cpuSeconds();
 	double sw = 0.0, sd = 0.0, sl = 0.0, ss = 0.0, sd2 = 0.0;
 	for (std::size_t i = 0; i < t.size(); ++i)
 		if (t[i] > tAvg)
@@ -154,8 +152,7 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	                t, {cd, cl}, {"C_D", "C_L"}, "t U / L", 0.25 * solver.time());
 	result.set("cells", double(solver.grid().cells()));
 	result.set("steps", double(steps));
-	result.set("wall_seconds", wall);
-	ic::setCpu(result, cpu, double(solver.grid().cells()) * double(steps));
+	clock.report(result, double(solver.grid().cells()), steps);
 	result.set("cd_mean", sw > 0.0 ? sd / sw : std::nan(""));
 	result.set("cl_mean", sw > 0.0 ? sl / sw : std::nan(""));
 	result.set("cs_mean", sw > 0.0 ? ss / sw : std::nan(""));

@@ -76,7 +76,7 @@ WB_FLUID_CASE(runTaylorGreen, "taylor-green",
 	std::vector<std::vector<double>> hist;
 	auto sample = [&]() { hist.push_back({s.time(), s.kineticEnergy(), s.dissipation()}); };
 	sample();
-	box::StepClock clock;
+	wb::fluid_cases::StepClock clock;
 	long steps = 0;
 	const long maxSteps = opts.steps >= 0 ? opts.steps : -1;
 	while (maxSteps >= 0 ? steps < maxSteps : s.time() < tEnd - 1e-12)
