@@ -31,14 +31,15 @@ inline void tunnelBoundaries(wb::fluid::SolverDef& def, double U)
 	def.bc[1].type = BcType::Outflow;
 }
 
-// --iterations, --spacing and --kernel roma|peskin of the immersed-body cases
+// --iterations, --spacing and --kernel roma|peskin|hat of the immersed-body cases
 inline wb::fluid::IbmParams ibmParamsFromOptions(const FluidCaseOptions& opts)
 {
 	wb::fluid::IbmParams ip;
 	ip.iterations = opts.extraInt("iterations", ip.iterations);
 	ip.spacingFactor = opts.extraDouble("spacing", ip.spacingFactor);
-	ip.kernel = opts.extraChoice("kernel", "roma", {"roma", "peskin"}) == "peskin" ? wb::fluid::DeltaKernel::Peskin4
-	                                                                                 : wb::fluid::DeltaKernel::Roma3;
+	const std::string kernel = opts.extraChoice("kernel", "roma", {"roma", "peskin", "hat"});
+	ip.kernel = kernel == "peskin" ? wb::fluid::DeltaKernel::Peskin4
+	                               : (kernel == "hat" ? wb::fluid::DeltaKernel::Hat2 : wb::fluid::DeltaKernel::Roma3);
 	return ip;
 }
 

@@ -99,13 +99,22 @@ double deltaKernel1d(DeltaKernel kernel, double r)
 		if (a < 2.0)
 			return (5.0 - 2.0 * a - std::sqrt(std::max(0.0, -7.0 + 12.0 * a - 4.0 * a * a))) / 8.0;
 		return 0.0;
+	case DeltaKernel::Hat2:
+		// linear interpolation weights (Peskin 2002 Sect. 6, the 2-point kernel)
+		return a < 1.0 ? 1.0 - a : 0.0;
 	}
 	return 0.0;
 }
 
 double kernelSupport(DeltaKernel kernel)
 {
-	return kernel == DeltaKernel::Roma3 ? 1.5 : 2.0;
+	switch (kernel)
+	{
+	case DeltaKernel::Roma3: return 1.5;
+	case DeltaKernel::Peskin4: return 2.0;
+	case DeltaKernel::Hat2: return 1.0;
+	}
+	return 2.0;
 }
 
 ImmersedBoundary::ImmersedBoundary(int dim, const Eigen::Vector3d& h, const Eigen::Vector3d& lower,

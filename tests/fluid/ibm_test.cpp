@@ -55,13 +55,14 @@ struct Box
 
 }  // namespace
 
-// Roma et al. (1999) and Peskin (2002) kernels: discrete partition of unity, zero first moment
-// and (Roma) the sum-of-squares condition sum phi^2 = 1/2; at arbitrary offsets.
+// Roma et al. (1999), Peskin (2002) and hat kernels: discrete partition of unity, zero first
+// moment and the sum-of-squares condition (1/2 for Roma, 3/8 for Peskin 4-point; the hat kernel
+// has (1 - f)^2 + f^2 at fractional offset f, which is why it is not translation invariant).
 TEST(DeltaKernel, PartitionOfUnityAndFirstMoment)
 {
 	std::mt19937 rng(7);
 	std::uniform_real_distribution<double> uni(-3.0, 3.0);
-	for (DeltaKernel k : {DeltaKernel::Roma3, DeltaKernel::Peskin4})
+	for (DeltaKernel k : {DeltaKernel::Roma3, DeltaKernel::Peskin4, DeltaKernel::Hat2})
 		for (int trial = 0; trial < 200; ++trial)
 		{
 			const double r = uni(rng);
@@ -77,8 +78,14 @@ TEST(DeltaKernel, PartitionOfUnityAndFirstMoment)
 			EXPECT_NEAR(s0, 1.0, 1e-14);
 			EXPECT_NEAR(s1, 0.0, 1e-14);
 			// Roma: sum phi^2 = 1/2 (Roma et al. 1999 Eq. 3.7); Peskin 4-point: 3/8
-			EXPECT_NEAR(s2, k == DeltaKernel::Roma3 ? 0.5 : 0.375, 1e-13);
+			const double f = r - std::floor(r);
+			const double s2Expected =
+			    k == DeltaKernel::Roma3 ? 0.5 : (k == DeltaKernel::Peskin4 ? 0.375 : (1.0 - f) * (1.0 - f) + f * f);
+			EXPECT_NEAR(s2, s2Expected, 1e-13);
 		}
+	EXPECT_DOUBLE_EQ(kernelSupport(DeltaKernel::Hat2), 1.0);
+	EXPECT_DOUBLE_EQ(deltaKernel1d(DeltaKernel::Hat2, 1.0), 0.0);
+	EXPECT_DOUBLE_EQ(deltaKernel1d(DeltaKernel::Hat2, -0.25), 0.75);
 	EXPECT_DOUBLE_EQ(deltaKernel1d(DeltaKernel::Roma3, 1.5), 0.0);
 	EXPECT_DOUBLE_EQ(deltaKernel1d(DeltaKernel::Peskin4, 2.0), 0.0);
 	EXPECT_DOUBLE_EQ(deltaKernel1d(DeltaKernel::Roma3, 0.0), 2.0 / 3.0);
@@ -214,7 +221,7 @@ TEST(RigidKinematics, AdvanceIsExact)
 // (partition of unity), so the reported force is the momentum the fluid received.
 TEST(Forcing, MultidirectSlipDecreasesAndMomentumIsExact)
 {
-	for (DeltaKernel k : {DeltaKernel::Roma3, DeltaKernel::Peskin4})
+	for (DeltaKernel k : {DeltaKernel::Roma3, DeltaKernel::Peskin4, DeltaKernel::Hat2})
 	{
 		Box box(3, 24, 24, 24, 1.0 / 24.0);
 		for (double& x : box.comp[0])
@@ -251,10 +258,12 @@ TEST(Forcing, MultidirectSlipDecreasesAndMomentumIsExact)
 			EXPECT_NEAR(ibm.loads(id).F_W.z(), 0.0, 1e-10 * ibm.loads(id).F_W.x());
 			EXPECT_LT(ibm.loads(id).M_W.norm(), 1e-2 * ibm.loads(id).F_W.x());
 		}
-		// every extra iteration reduces the slip, and 4 iterations beat 1 by a factor >= 3
+		// every extra iteration reduces the slip, and 4 iterations beat 1 by a factor >= 3 (the hat
+		// kernel: >= 2; measured 2.6, its self-weight sum phi^2 drops to 1/8 for markers between
+		// nodes, and those converge slowly)
 		EXPECT_LT(slips[1], slips[0]);
 		EXPECT_LT(slips[2], slips[1]);
-		EXPECT_LT(slips[2], slips[0] / 3.0);
+		EXPECT_LT(slips[2], slips[0] / (k == DeltaKernel::Hat2 ? 2.0 : 3.0));
 	}
 }
 

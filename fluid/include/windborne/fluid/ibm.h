@@ -30,13 +30,16 @@ namespace wb::fluid {
 
 enum class DeltaKernel
 {
-	Roma3,   // Roma, Peskin & Berger (1999) 3-point kernel, support |r| < 1.5 cells
-	Peskin4  // Peskin (2002) 4-point kernel (cosine-free form), support |r| < 2 cells
+	Roma3,    // Roma, Peskin & Berger (1999) 3-point kernel, support |r| < 1.5 cells
+	Peskin4,  // Peskin (2002) 4-point kernel (cosine-free form), support |r| < 2 cells
+	Hat2      // 2-point linear ("hat") kernel 1 - |r|, support |r| < 1 cell: the narrowest
+	          // regularisation, for thin sheets (not translation invariant: sum phi^2 varies
+	          // between 1/2 and 1 with the offset, so loads ripple as markers cross grid lines)
 };
 
 // 1D kernel phi(r) with r in cells; sum_j phi(r - j) = 1 and sum_j (r - j) phi(r - j) = 0 for all r
 double deltaKernel1d(DeltaKernel kernel, double r);
-// support half-width [cells]: 1.5 or 2
+// support half-width [cells]: 1.5 (Roma3), 2 (Peskin4) or 1 (Hat2)
 double kernelSupport(DeltaKernel kernel);
 
 // A view of one staggered velocity component: node (i, j, k) sits at
