@@ -1,7 +1,7 @@
 // wb_fluid cylinder: 2D circular cylinder at Re 100 with immersed boundaries.
 //
 //   wb_fluid cylinder [--n 24] [--re 100] [--t-end 120] [--length 25] [--height 20]
-//                     [--confined 1] [--iterations 3] [--retraction 0.3] [--kernel roma|peskin]
+//                     [--confined 1] [--iterations 3] [--retraction 0.3] [--kernel roma|peskin|hat]
 //                     [--steps K] [--dt DT] --out DIR
 //
 // Unconfined (default): D = 1 m, U = 1 m/s, nu = U D / Re, box x in [-8, length - 8] D,

@@ -5,6 +5,7 @@
 //   wb_fluid forced-rotation [--omega-star 0.75] [--dim 2|3] [--n 24] [--re 1e5]
 //                            [--thickness 0.0254] [--cycles 2] [--transient 1]
 //                            [--les vreman|wale|none] [--advection central|quick] [--retraction 0]
+//                            [--kernel roma|peskin|hat] [--iterations 3]
 //                            [--upstream 6|4] [--length 20|12] [--height 12|8] [--width 6]
 //                            [--sweep 1 [--omega-list 0.1,0.25,...]] --out DIR
 //
@@ -40,7 +41,53 @@ struct RotationResult
 	wb::fluid_cases::StepClock clock;  // the solver steps only
 	double slipMax = 0.0;
 	std::vector<double> t, cd, cl, cm;
+	// mean C_M of each measured rotation, and the standard error of their mean (NaN below two)
+	std::vector<double> cmPerRotation;
+	double cmStdErr = 0.0;
 };
+
+// Means of c over the whole rotations [tA + k P, tA + (k + 1) P] of [tA, tB]: step i covers
+// (t[i-1], t[i]] (t[-1] = 0) with its mean load c[i], split between rotations where it straddles one.
+std::vector<double> perRotationMeans(const std::vector<double>& t, const std::vector<double>& c, double tA,
+                                     double tB, double period)
+{
+	const int n = int(std::lround((tB - tA) / period));
+	std::vector<double> sum(std::max(n, 0), 0.0), w(std::max(n, 0), 0.0);
+	double prev = 0.0;
+	for (std::size_t i = 0; i < t.size(); ++i)
+	{
+		for (int k = 0; k < n; ++k)
+		{
+			const double a = std::max(prev, tA + k * period), b = std::min(t[i], tA + (k + 1) * period);
+			if (b > a)
+			{
+				sum[k] += c[i] * (b - a);
+				w[k] += b - a;
+			}
+		}
+		prev = t[i];
+	}
+	std::vector<double> out;
+	for (int k = 0; k < n; ++k)
+		if (w[k] > 0.5 * period)  // only rotations that were run (--steps may stop early)
+			out.push_back(sum[k] / w[k]);
+	return out;
+}
+
+// standard error of the mean of x (NaN for fewer than two values)
+double standardError(const std::vector<double>& x)
+{
+	if (x.size() < 2)
+		return std::nan("");
+	double m = 0.0, v = 0.0;
+	for (double a : x)
+		m += a;
+	m /= double(x.size());
+	for (double a : x)
+		v += (a - m) * (a - m);
+	v /= double(x.size() - 1);
+	return std::sqrt(v / double(x.size()));
+}
 
 RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omegaStar)
 {
@@ -150,6 +197,8 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	}
 	else
 		r.cdMean = r.clMean = r.cmMean = r.cdRms = r.clRms = r.cmRms = std::nan("");
+	r.cmPerRotation = perRotationMeans(r.t, r.cm, tA, tB, period);
+	r.cmStdErr = standardError(r.cmPerRotation);
 	return r;
 }
 
@@ -205,6 +254,15 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		result.set("cl_rms", r.clRms);
 		result.set("cm_rms", r.cmRms);
 		result.set("cycles_averaged", r.cycles);
+		std::string arr = "[";
+		for (std::size_t k = 0; k < r.cmPerRotation.size(); ++k)
+		{
+			char buf[32];
+			std::snprintf(buf, sizeof buf, "%s%.6g", k ? ", " : "", r.cmPerRotation[k]);
+			arr += buf;
+		}
+		result.setRaw("cm_per_rotation", arr + "]");
+		result.set("cm_mean_stderr", r.cmStdErr);
 		result.set("slip_after_forcing_max", r.slipMax);
 		return;
 	}
@@ -223,7 +281,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		             w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.steps, r.clock.wall());
 		// qs-models.md section 4 columns (s = sgn omega = +1 here)
 		table.push_back({w, r.cdMean, -r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms});
-		signedRows.push_back({w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.cycles, double(r.steps)});
+		signedRows.push_back({w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.cycles, double(r.steps), r.cmStdErr});
 		ws.push_back(w);
 		cds.push_back(r.cdMean);
 		cls.push_back(r.clMean);
@@ -239,7 +297,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	writeCsv(opts.path("coefficients.csv"), {"omega_star", "CD_mean", "CL_mean", "CM_mean", "CD_rms", "CL_rms", "CM_rms"},
 	         table);
 	writeCsv(opts.path("sweep_signed.csv"),
-	         {"omega_star", "cd_mean", "cl_mean", "cm_mean", "cd_rms", "cl_rms", "cm_rms", "cycles", "steps"}, signedRows);
+	         {"omega_star", "cd_mean", "cl_mean", "cm_mean", "cd_rms", "cl_rms", "cm_rms", "cycles", "steps", "cm_stderr"}, signedRows);
 	ic::plotHistory(opts.path("forced_rotation_means.png"), "forced rotation: cycle means (signed, omega > 0)", ws,
 	                {cds, cls, cms}, {"C_D mean", "C_L mean", "C_M mean"}, "omega* = omega L / U");
 	ic::plotHistory(opts.path("forced_rotation_rms.png"), "forced rotation: cycle rms", ws, {cdr, clr, cmr},

@@ -4,7 +4,7 @@
 //   wb_fluid plate [--dim 3|2] [--n 12|16] [--re 1e5] [--t-end 30|40] [--t-avg 12|15]
 //                  [--thickness 0.0254] [--les vreman|wale|none] [--advection central|quick]
 //                  [--ti 0.01] [--tl 0.5] [--kick 0.1] [--retraction 0.3] [--iterations 3] [--spacing 1]
-//                  [--kernel roma|peskin]
+//                  [--kernel roma|peskin|hat]
 //                  [--length 12|24] [--height 6|20] [--width 6] [--steps K] --out DIR
 // (defaults 3D|2D; the 3D defaults are the recorded run E of docs/validation/plate.md)
 //

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 using wb::testing_tools::readCsv;
 using wb::testing_tools::readText;
@@ -98,4 +99,39 @@ TEST(FluidCli, BadInputIsAClearError)
 	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("dt = 1 s is above the stability limit"), std::string::npos) << r.err;
 	EXPECT_TRUE(dir.entries().empty() || readText(dir.file("summary.json")).empty());
+}
+
+// forced rotation: the per-rotation moment means partition the averaging window (equal rotation
+// lengths, so their mean is the window mean) and the standard error is their scatter / sqrt(n)
+TEST(FluidCli, ForcedRotationPerRotationMoments)
+{
+	TempDir dir("wb_fluid_fr");
+	const auto r = runTool("wb_fluid", {"forced-rotation", "--dim", "2", "--n", "6", "--omega-star", "2.5", "--cycles", "3",
+		"--transient", "0.5", "--upstream", "3", "--length", "10", "--height", "6", "--threads", "1", "--out", dir.path()}, dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const std::string js = readText(dir.file("summary.json"));
+	EXPECT_NEAR(jsonNumber(js, "cycles_averaged"), 3.0, 1e-9);
+	const std::size_t at = js.find("\"cm_per_rotation\": [");
+	ASSERT_NE(at, std::string::npos);
+	std::vector<double> cm;
+	const char* p = js.c_str() + js.find('[', at) + 1;
+	while (*p != ']')
+	{
+		char* end = nullptr;
+		cm.push_back(std::strtod(p, &end));
+		ASSERT_NE(end, p);
+		p = end;
+		while (*p == ',' || *p == ' ')
+			++p;
+	}
+	ASSERT_EQ(cm.size(), 3u);
+	const double mean = (cm[0] + cm[1] + cm[2]) / 3.0;
+	const double cmMean = jsonNumber(js, "cm_mean");
+	// the per-rotation values are printed with 6 significant digits
+	EXPECT_NEAR(mean, cmMean, 1e-5 * std::fabs(cmMean) + 1e-9);
+	EXPECT_LT(cmMean, 0.0);  // damping at omega* = 2.5 (every sweep: -0.3 to -0.4)
+	double v = 0.0;
+	for (double c : cm)
+		v += (c - mean) * (c - mean);
+	EXPECT_NEAR(jsonNumber(js, "cm_mean_stderr"), std::sqrt(v / 2.0 / 3.0), 1e-4 * std::sqrt(v / 6.0) + 1e-9);
 }
