@@ -13,7 +13,9 @@
 // about +Z). Coefficients as qs-models.md section 2 with the wind w = +X: C_D = F_x / (q A),
 // C_L = F_y / (q A) (lift along Z x w = +Y), C_M = M_z / (q A L), q = rho U^2 / 2, A = L W
 // (2D: A = L per unit depth). Means and rms (sqrt of the mean square, which includes the mean,
-// as qs-models.md section 4) are time averages over whole rotations after the transient ones.
+// as qs-models.md section 4) are time averages over whole rotations after the transient ones;
+// a single run also reports the mean C_M of each measured rotation (cm_per_rotation) and the
+// standard error of their mean (cm_mean_stderr), the scatter the sign of C_M must be read against.
 // The sweep also writes coefficients.csv in the qs-models.md section 4 table format, where the
 // mean lift is the Magnus-sense magnitude (CL_mean = -s C_L,mean with s = sgn omega = +1) and
 // the mean moment is s C_M,mean.
