@@ -1,4 +1,5 @@
-// wb_fluid box cases (cavity, taylor-green): the --advection option (the clock is step_clock.h).
+// wb_fluid: the --advection option, parsed here for every case that has it (cavity, taylor-green,
+// and through ibm_cases_common.h plate and forced-rotation; the clock is step_clock.h).
 // Header-only, like ibm_cases_common.h.
 #ifndef WINDBORNE_DEMOS_BOX_CASES_COMMON_H
 #define WINDBORNE_DEMOS_BOX_CASES_COMMON_H

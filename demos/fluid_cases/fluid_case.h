@@ -94,14 +94,14 @@ struct FluidCaseOptions
 class FluidCaseResult
 {
 public:
-	void set(const std::string& key, double value)
+	void set(const std::string& key, double value) { setRaw(key, formatNumber(value)); }
+	// a JSON array of numbers, each written as set() writes one
+	void set(const std::string& key, const std::vector<double>& values)
 	{
-		char buf[64];
-		if (std::isfinite(value))
-			std::snprintf(buf, sizeof buf, "%.17g", value);
-		else
-			std::snprintf(buf, sizeof buf, "null");
-		setRaw(key, buf);
+		std::string s = "[";
+		for (std::size_t k = 0; k < values.size(); ++k)
+			s += (k ? ", " : "") + formatNumber(values[k]);
+		setRaw(key, s + "]");
 	}
 	void set(const std::string& key, const std::string& text) { setRaw(key, quote(text)); }
 	void set(const std::string& key, const char* text) { setRaw(key, quote(text)); }
@@ -123,6 +123,16 @@ public:
 			if (kv.first == key)
 				return true;
 		return false;
+	}
+	// value as summary.json writes numbers: %.17g (round-trips a double), null when not finite
+	static std::string formatNumber(double value)
+	{
+		char buf[64];
+		if (std::isfinite(value))
+			std::snprintf(buf, sizeof buf, "%.17g", value);
+		else
+			std::snprintf(buf, sizeof buf, "null");
+		return buf;
 	}
 	double number(const std::string& key) const  // NaN when absent or not a number
 	{

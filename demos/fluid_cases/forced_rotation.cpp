@@ -58,7 +58,10 @@ std::vector<double> perRotationMeans(const std::vector<double>& t, const std::ve
 	double prev = 0.0;
 	for (std::size_t i = 0; i < t.size(); ++i)
 	{
-		for (int k = 0; k < n; ++k)
+		// the rotations this step can touch: those containing prev and t[i] and any in between
+		const int k0 = std::max(0, int(std::floor((prev - tA) / period)));
+		const int k1 = std::min(n - 1, int(std::floor((t[i] - tA) / period)));
+		for (int k = k0; k <= k1; ++k)
 		{
 			const double a = std::max(prev, tA + k * period), b = std::min(t[i], tA + (k + 1) * period);
 			if (b > a)
@@ -256,14 +259,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		result.set("cl_rms", r.clRms);
 		result.set("cm_rms", r.cmRms);
 		result.set("cycles_averaged", r.cycles);
-		std::string arr = "[";
-		for (std::size_t k = 0; k < r.cmPerRotation.size(); ++k)
-		{
-			char buf[32];
-			std::snprintf(buf, sizeof buf, "%s%.6g", k ? ", " : "", r.cmPerRotation[k]);
-			arr += buf;
-		}
-		result.setRaw("cm_per_rotation", arr + "]");
+		result.set("cm_per_rotation", r.cmPerRotation);
 		result.set("cm_mean_stderr", r.cmStdErr);
 		result.set("slip_after_forcing_max", r.slipMax);
 		return;
@@ -319,14 +315,10 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	result.set("sweep_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * clock.wall() / cellSteps : std::nan(""));
 	result.set("cm_zero_omega_star", zero);
 	std::string arr = "[";
+	const auto num = wb::fluid_cases::FluidCaseResult::formatNumber;
 	for (std::size_t k = 0; k < ws.size(); ++k)
-	{
-		char buf[256];
-		std::snprintf(buf, sizeof buf,
-		              "%s{\"omega_star\": %.6g, \"cd_mean\": %.6g, \"cl_mean\": %.6g, \"cm_mean\": %.6g, "
-		              "\"cd_rms\": %.6g, \"cl_rms\": %.6g, \"cm_rms\": %.6g}",
-		              k ? ", " : "", ws[k], cds[k], cls[k], cms[k], cdr[k], clr[k], cmr[k]);
-		arr += buf;
-	}
+		arr += std::string(k ? ", " : "") + "{\"omega_star\": " + num(ws[k]) + ", \"cd_mean\": " + num(cds[k]) +
+		       ", \"cl_mean\": " + num(cls[k]) + ", \"cm_mean\": " + num(cms[k]) + ", \"cd_rms\": " + num(cdr[k]) +
+		       ", \"cl_rms\": " + num(clr[k]) + ", \"cm_rms\": " + num(cmr[k]) + "}";
 	result.setRaw("sweep", arr + "]");
 }

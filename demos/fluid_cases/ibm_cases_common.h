@@ -3,6 +3,7 @@
 #ifndef WINDBORNE_DEMOS_IBM_CASES_COMMON_H
 #define WINDBORNE_DEMOS_IBM_CASES_COMMON_H
 
+#include "box_cases_common.h"
 #include "fluid_case.h"
 #include "plot.h"
 #include "step_clock.h"
@@ -51,9 +52,8 @@ inline std::string lesTunnelSettings(wb::fluid::SolverDef& def, const FluidCaseO
 	def.nu = U * L / re;
 	def.rho = 1.0;
 	def.threads = opts.threads;
-	const std::string adv = opts.extraChoice("advection", "central", {"central", "quick"});
-	def.advection = adv == "quick" ? wb::fluid::Advection::Quick : wb::fluid::Advection::Central;
-	return adv;
+	def.advection = box::advectionOption(opts);
+	return def.advection == wb::fluid::Advection::Quick ? "quick" : "central";
 }
 
 // --les vreman|wale|none (default vreman) attached to the solver; returns the definition used

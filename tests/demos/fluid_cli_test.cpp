@@ -127,8 +127,8 @@ TEST(FluidCli, ForcedRotationPerRotationMoments)
 	ASSERT_EQ(cm.size(), 3u);
 	const double mean = (cm[0] + cm[1] + cm[2]) / 3.0;
 	const double cmMean = jsonNumber(js, "cm_mean");
-	// the per-rotation values are printed with 6 significant digits
-	EXPECT_NEAR(mean, cmMean, 1e-5 * std::fabs(cmMean) + 1e-9);
+	// every number is printed with 17 significant digits: equal to round-off
+	EXPECT_NEAR(mean, cmMean, 1e-12 * std::fabs(cmMean) + 1e-15);
 	EXPECT_LT(cmMean, 0.0);  // damping at omega* = 2.5 (every sweep: -0.3 to -0.4)
 	double v = 0.0;
 	for (double c : cm)
