@@ -1,6 +1,6 @@
 // wb_fluid forced-rotation: a flat plate spun about its span axis (world +Z) at a prescribed
 // rate in a uniform stream, the seed's forced-rotation procedure (Kakimpa et al. 2012 Sect. 4.2.1,
-// Figs 6-7).
+// Figs 6-7). wb_fluid free-rotation (end of this file): the same plate free to turn about that axis.
 //
 //   wb_fluid forced-rotation [--omega-star 0.75] [--dim 2|3] [--n 24] [--re 1e5]
 //                            [--thickness 0.0254] [--cycles 2] [--transient 1]
@@ -23,7 +23,9 @@
 
 #include "windborne/fluid/les.h"
 
+#include <array>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
 using namespace wb::fluid;
@@ -94,19 +96,36 @@ double standardError(const std::vector<double>& x)
 	return std::sqrt(v / double(x.size()));
 }
 
-RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omegaStar)
+// The rotating-plate rig shared by forced-rotation and free-rotation: the tunnel box, the LES
+// and the plate (span along +Z through the origin) spinning at omega* U / L about +Z.
+struct PlateRig
 {
+	int dim = 2;
+	double L = 1.0, U = 1.0;
+	double q = 0.0;  // dynamic pressure rho U^2 / 2 [Pa]
+	double A = 0.0;  // reference area L W [m^2; m per unit depth in 2D]
+	std::unique_ptr<Solver> solver;
+	std::unique_ptr<ImmersedBoundary> ibm;
+	int id = -1;
+	// C_D, C_L, C_M of the last step's loads (qs-models.md section 2 with w = +X)
+	std::array<double, 3> coefficients() const
+	{
+		const BodyLoads& Ld = ibm->loads(id);
+		return {Ld.F_W.x() / (q * A), Ld.F_W.y() / (q * A), Ld.M_W.z() / (q * A * L)};
+	}
+};
+
+std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts, double omegaStar)
+{
+	auto rig = std::make_unique<PlateRig>();
 	const int dim = opts.extraInt("dim", 2);
 	if (dim != 2 && dim != 3)
 		throw InputError("--dim = " + std::to_string(dim) + " is out of range: must be 2 or 3");
-	if (!(omegaStar > 0.0 && omegaStar <= 10.0))
-		throw InputError("--omega-star = " + std::to_string(omegaStar) + " is out of range: must be in (0, 10]");
+	rig->dim = dim;
 	const int n = opts.n > 0 ? opts.n : (dim == 2 ? 24 : 10);
 	const double re = opts.re > 0.0 ? opts.re : 1e5;
-	const double L = 1.0, U = 1.0;
+	const double L = rig->L, U = rig->U;
 	const double thickness = opts.extraDouble("thickness", 0.0254) * L;
-	const double cycles = ic::positiveOption(opts, "cycles", 2.0);
-	const double transient = opts.extraDouble("transient", 1.0);
 
 	SolverDef def;
 	def.grid.dim = dim;
@@ -129,27 +148,38 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	def.grid.origin_F = {-up * L, -half * L, dim == 3 ? -halfZ * L : 0.0};
 	ic::tunnelBoundaries(def, U);
 	ic::lesTunnelSettings(def, opts, U, L, re);
-	Solver solver(def);
-	ic::attachLesFromOptions(solver, opts);
-	ic::uniformStart(solver, U);
+	rig->solver = std::make_unique<Solver>(def);
+	ic::attachLesFromOptions(*rig->solver, opts);
+	ic::uniformStart(*rig->solver, U);
 
 	IbmParams ip = ic::ibmParamsFromOptions(opts);
-	ImmersedBoundary ibm = makeImmersedBoundary(solver, ip);
+	rig->ibm = std::make_unique<ImmersedBoundary>(makeImmersedBoundary(*rig->solver, ip));
 	BodyDef body;
 	body.name = "plate";
 	body.shape.kind = ShapeKind::Plate;
 	body.shape.size = Eigen::Vector3d(L, thickness, L);
 	// edge retraction in cells (docs/models/ibm.md section 2); 0 in the recorded sweep
 	body.shape.retraction = opts.extraDouble("retraction", 0.0) * L / n;
-	const double omega = omegaStar * U / L;
-	body.state.w_WB = Eigen::Vector3d(0.0, 0.0, omega);
-	const int id = ibm.addBody(body);
-	attachToSolver(solver, ibm);
+	body.state.w_WB = Eigen::Vector3d(0.0, 0.0, omegaStar * U / L);
+	rig->id = rig->ibm->addBody(body);
+	attachToSolver(*rig->solver, *rig->ibm);
+	rig->A = dim == 2 ? L : L * L;
+	rig->q = 0.5 * def.rho * U * U;
+	return rig;
+}
+
+RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omegaStar)
+{
+	if (!(omegaStar > 0.0 && omegaStar <= 10.0))
+		throw InputError("--omega-star = " + ic::shown(omegaStar) + " is out of range: must be in (0, 10]");
+	const double cycles = ic::positiveOption(opts, "cycles", 2.0);
+	const double transient = opts.extraDouble("transient", 1.0);
+	const std::unique_ptr<PlateRig> rig = makeRig(opts, omegaStar);
+	Solver& solver = *rig->solver;
+	const double omega = omegaStar * rig->U / rig->L;
 
 	const double period = 2.0 * kPi / omega;
 	const double tA = transient * period, tB = tA + cycles * period;
-	const double A = dim == 2 ? L : L * L;
-	const double q = 0.5 * def.rho * U * U;
 	RotationResult r;
 	r.omegaStar = omegaStar;
 	double sw = 0.0, s[6] = {0, 0, 0, 0, 0, 0};
@@ -170,8 +200,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 			dt = 0.5 * rem;
 		r.clock.time([&] { solver.step(dt); });
 		++r.steps;
-		const BodyLoads& Ld = ibm.loads(id);
-		const double c[3] = {Ld.F_W.x() / (q * A), Ld.F_W.y() / (q * A), Ld.M_W.z() / (q * A * L)};
+		const std::array<double, 3> c = rig->coefficients();
 		r.t.push_back(solver.time());
 		r.cd.push_back(c[0]);
 		r.cl.push_back(c[1]);
@@ -186,7 +215,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 				s[3 + k] += c[k] * c[k] * h;
 			}
 			sw += h;
-			r.slipMax = std::max(r.slipMax, Ld.slipAfter / U);
+			r.slipMax = std::max(r.slipMax, rig->ibm->loads(rig->id).slipAfter / rig->U);
 		}
 	}
 	r.cells = solver.grid().cells();
@@ -321,4 +350,106 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		       ", \"cl_mean\": " + num(cls[k]) + ", \"cm_mean\": " + num(cms[k]) + ", \"cd_rms\": " + num(cdr[k]) +
 		       ", \"cl_rms\": " + num(clr[k]) + ", \"cm_rms\": " + num(cmr[k]) + "}";
 	result.setRaw("sweep", arr + "]");
+}
+
+// wb_fluid free-rotation: the same plate, free to turn about its fixed span axis (fluid-benchmarks.md
+// C.6, "free rotation about a fixed axis"). The solid obeys I dw/dt = M_z, with M_z the
+// hydrodynamic torque about the centroid (forcing plus internal-fluid part) and I = I* rho L^4 W
+// (W = L in 3D, unit depth in 2D). Each step uses the angular velocity set after the previous
+// one (explicit coupling, stable while the fluid's added inertia, about pi rho L^4 W / 128, stays
+// well below I). A plate started at --omega-star W0 should settle where the forced-rotation mean
+// moment crosses zero, with an oscillation at twice the rotation frequency whose size falls as I*
+// grows.
+WB_FLUID_CASE(runFreeRotation, "free-rotation",
+              "plate free to spin about its fixed span axis; --inertia I*, --omega-star W0 (start), --t-end, --t-avg")
+{
+	const double omega0 = opts.extraDouble("omega-star", 0.3);
+	if (!(omega0 >= 0.0 && omega0 <= 10.0))
+		throw InputError("--omega-star = " + ic::shown(omega0) + " is out of range: must be in [0, 10]");
+	// default: the seed's plate (3.0 kg, 1 m x 1 m x 0.0254 m, I = m (L^2 + t^2) / 12 about the
+	// span axis) in air of 1.225 kg/m^3: I* = 0.2502 / 1.225 = 0.204
+	const double inertiaStar = ic::positiveOption(opts, "inertia", 0.204);
+	const double tEnd = ic::positiveOption(opts, "t-end", 80.0);
+	const double tAvg = ic::positiveOption(opts, "t-avg", 40.0);
+	if (!(tAvg < tEnd))
+		throw InputError("--t-avg = " + ic::shown(tAvg) + " is out of range: must be below --t-end = " +
+		                 ic::shown(tEnd));
+	const std::unique_ptr<PlateRig> rig = makeRig(opts, omega0);
+	Solver& solver = *rig->solver;
+	ImmersedBoundary& ibm = *rig->ibm;
+	const double L = rig->L, U = rig->U;
+	const double rho = solver.def().rho;
+	const double inertia = inertiaStar * rho * L * L * L * (rig->dim == 3 ? L * L : L);
+	const double tA = (tEnd - tAvg) * L / U, tB = tEnd * L / U;
+
+	wb::fluid_cases::StepClock clock;
+	long steps = 0;
+	double omega = omega0 * U / L, angle = 0.0, angleA = 0.0;
+	double sw = 0.0, sW = 0.0, sW2 = 0.0, s[3] = {0, 0, 0};
+	double wMin = 1e300, wMax = -1e300, slipMax = 0.0;
+	std::vector<std::vector<double>> rows;
+	std::vector<double> ts, ws, cms;
+	while (opts.steps >= 0 ? steps < opts.steps : solver.time() < tB - 1e-12)
+	{
+		double dt = opts.dt > 0.0 ? opts.dt : solver.adaptiveDt();
+		const double t0 = solver.time();
+		const double edge = t0 < tA - 1e-9 * dt ? tA : tB;
+		const double rem = edge - t0;
+		if (rem <= dt)
+			dt = rem;
+		else if (rem < 2.0 * dt)
+			dt = 0.5 * rem;
+		clock.time([&] { solver.step(dt); });
+		++steps;
+		const double h = solver.lastDt();
+		const std::array<double, 3> c = rig->coefficients();
+		const double wStep = omega * L / U;  // the rate the step was run at
+		angle += omega * h;
+		if (solver.time() > tA + 1e-12)
+		{
+			for (int k = 0; k < 3; ++k)
+				s[k] += c[k] * h;
+			sW += wStep * h;
+			sW2 += wStep * wStep * h;
+			sw += h;
+			wMin = std::min(wMin, wStep);
+			wMax = std::max(wMax, wStep);
+			slipMax = std::max(slipMax, ibm.loads(rig->id).slipAfter / U);
+		}
+		else
+			angleA = angle;
+		// the solid's response to the step's mean torque
+		omega += ibm.loads(rig->id).M_W.z() / inertia * h;
+		if (!std::isfinite(omega))
+			throw SolverError("free-rotation: the angular velocity is not finite at t = " +
+			                                ic::shown(solver.time()) + " s");
+		RigidState st = ibm.state(rig->id);
+		st.w_WB = Eigen::Vector3d(0.0, 0.0, omega);
+		ibm.updateBody(rig->id, st);
+		rows.push_back({solver.time(), wStep, c[0], c[1], c[2]});
+		ts.push_back(solver.time() * U / L);
+		ws.push_back(wStep);
+		cms.push_back(c[2]);
+	}
+	writeCsv(opts.path("rotation.csv"), {"t", "omega_star", "cd", "cl", "cm"}, rows);
+	ic::plotHistory(opts.path("free_rotation.png"), "free rotation about the span axis", ts, {ws, cms},
+	                {"omega* = omega L / U", "C_M"}, "t U / L", ts.empty() ? 0.0 : 0.25 * ts.back());
+	result.set("cells", double(solver.grid().cells()));
+	result.set("steps", double(steps));
+	clock.report(result, double(solver.grid().cells()), steps);
+	result.set("inertia_star", inertiaStar);
+	result.set("omega_star_start", omega0);
+	const double nan = std::nan("");
+	const double wMean = sw > 0.0 ? sW / sw : nan;
+	result.set("omega_star_mean", wMean);
+	result.set("omega_star_std", sw > 0.0 ? std::sqrt(std::max(0.0, sW2 / sw - wMean * wMean)) : nan);
+	result.set("omega_star_min", sw > 0.0 ? wMin : nan);
+	result.set("omega_star_max", sw > 0.0 ? wMax : nan);
+	result.set("omega_star_end", omega * L / U);
+	result.set("rotations_averaged", (angle - angleA) / (2.0 * kPi));
+	result.set("cd_mean", sw > 0.0 ? s[0] / sw : nan);
+	result.set("cl_mean", sw > 0.0 ? s[1] / sw : nan);
+	result.set("cm_mean", sw > 0.0 ? s[2] / sw : nan);
+	result.set("t_avg_from", tA * U / L);
+	result.set("slip_after_forcing_max", sw > 0.0 ? slipMax : nan);
 }

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -150,11 +151,19 @@ inline void plotHistory(const std::string& path, const std::string& title, const
 }
 
 // refuses non-positive / non-finite numeric options with the option's name and the range
+// a number for an error message, as the user would type it (%.10g: 2, 0.55, 1e+05)
+inline std::string shown(double v)
+{
+	char buf[32];
+	std::snprintf(buf, sizeof buf, "%.10g", v);
+	return buf;
+}
+
 inline double positiveOption(const FluidCaseOptions& opts, const std::string& key, double fallback)
 {
 	const double v = opts.extraDouble(key, fallback);
 	if (!(v > 0.0) || !std::isfinite(v))
-		throw wb::fluid::InputError("--" + key + " = " + std::to_string(v) + " is out of range: must be > 0");
+		throw wb::fluid::InputError("--" + key + " = " + shown(v) + " is out of range: must be > 0");
 	return v;
 }
 

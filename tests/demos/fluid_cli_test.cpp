@@ -135,3 +135,59 @@ TEST(FluidCli, ForcedRotationPerRotationMoments)
 		v += (c - mean) * (c - mean);
 	EXPECT_NEAR(jsonNumber(js, "cm_mean_stderr"), std::sqrt(v / 2.0 / 3.0), 1e-4 * std::sqrt(v / 6.0) + 1e-9);
 }
+
+// free rotation about the span axis (fluid-benchmarks.md C.6), 2D L/12 in a 10 L x 6 L box where
+// the forced-rotation mean moment crosses zero at omega* = 0.66 (C_M +0.022 at 0.3, +0.007 at 0.6,
+// -0.010 at 0.75, -0.031 at 0.9; measured with wb_fluid forced-rotation --sweep 1 in the same
+// box): a heavy plate (I* = 2) started below the zero speeds up, one started above slows down,
+// and both keep turning the same way. The summary's angular-momentum balance is exact by
+// construction: I* d omega* / dt* = C_M / 2 per step.
+TEST(FluidCli, FreeRotationMovesTowardsTheForcedZero)
+{
+	auto run = [](const std::string& w0, std::string& js)
+	{
+		TempDir dir("wb_fluid_free");
+		const auto r = runTool("wb_fluid", {"free-rotation", "--dim", "2", "--n", "12", "--omega-star", w0, "--inertia", "2",
+			"--t-end", "60", "--t-avg", "20", "--upstream", "3", "--length", "10", "--height", "6", "--threads", "1",
+			"--out", dir.path()}, dir);
+		ASSERT_EQ(r.exitCode, 0) << r.err;
+		js = readText(dir.file("summary.json"));
+		const auto csv = readCsv(dir.file("rotation.csv"));
+		EXPECT_EQ(csv.header, "t,omega_star,cd,cl,cm");
+		ASSERT_GT(csv.rows.size(), 100u);
+		// every step: the rate of the next step follows from this step's torque (rho = U = L = 1,
+		// the step length is the difference of the times)
+		for (std::size_t i = 1; i + 1 < csv.rows.size(); ++i)
+		{
+			const double h = csv.rows[i][0] - csv.rows[i - 1][0];
+			EXPECT_NEAR(csv.rows[i + 1][1] - csv.rows[i][1], csv.rows[i][4] * 0.5 * h / 2.0, 1e-9) << "row " << i;
+		}
+	};
+	std::string slow, fast;
+	run("0.3", slow);
+	run("0.9", fast);
+	// window t = 40-60 L/U (measured: mean 0.40 and 0.76, minima 0.33 and 0.70; the window is not
+	// a whole number of rotations, so its mean C_M is not asserted)
+	EXPECT_GT(jsonNumber(slow, "omega_star_mean"), 0.35);
+	EXPECT_GT(jsonNumber(slow, "omega_star_min"), 0.25);
+	EXPECT_LT(jsonNumber(fast, "omega_star_mean"), 0.85);
+	EXPECT_GT(jsonNumber(fast, "omega_star_min"), 0.55);
+	EXPECT_GT(jsonNumber(fast, "rotations_averaged"), 2.0);
+	EXPECT_LT(jsonNumber(slow, "omega_star_mean"), jsonNumber(fast, "omega_star_mean"));
+}
+
+TEST(FluidCli, FreeRotationBadInput)
+{
+	TempDir dir("wb_fluid_free_bad");
+	auto r = runTool("wb_fluid", {"free-rotation", "--inertia", "-1", "--out", dir.path()}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--inertia = -1"), std::string::npos) << r.err;
+	EXPECT_NE(r.err.find("must be > 0"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {"free-rotation", "--t-end", "10", "--t-avg", "20", "--out", dir.path()}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--t-avg = 20"), std::string::npos) << r.err;
+	EXPECT_NE(r.err.find("must be below --t-end = 10"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {"free-rotation", "--omega-star", "-0.5", "--out", dir.path()}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--omega-star = -0.5"), std::string::npos) << r.err;
+}
