@@ -1,7 +1,7 @@
 // wb_fluid cavity: unit lid-driven cavity, lid u = 1 at y = 1, nu = 1/Re, run to steady state
 // (max |du/dt| < --tol) unless --steps is given. Writes u_centerline.csv (y, u at x = 0.5),
 // v_centerline.csv (x, v at y = 0.5), ghia.csv and the max deviation from Ghia, Ghia & Shin (1982).
-#include "box_cases_common.h"
+#include "solver_options.h"
 #include "fluid_case.h"
 #include "ghia1982.h"
 
@@ -15,7 +15,7 @@
 namespace {
 
 using namespace wb::fluid;
-namespace box = wb::fluid_cases::box;
+namespace numerics = wb::fluid_cases::numerics;
 namespace ghia = wb::ghia1982;
 
 }  // namespace
@@ -38,7 +38,7 @@ WB_FLUID_CASE(runCavity, "cavity",
 	d.nu = 1.0 / re;
 	d.cfl = opts.extraDouble("cfl", 0.5);
 	d.implicit_viscosity = opts.extraInt("implicit", 0) != 0;
-	d.advection = box::advectionOption(opts);
+	numerics::applyOptions(d, opts);
 	d.threads = opts.threads;
 	Solver s(d);
 	const Grid& g = s.grid();

@@ -71,6 +71,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 	def.nu = U * D / re;
 	def.rho = 1.0;
 	def.threads = opts.threads;
+	wb::fluid_cases::numerics::applyOptions(def, opts);
 	Solver solver(def);
 	if (confined)
 	{

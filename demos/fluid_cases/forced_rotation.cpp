@@ -7,7 +7,8 @@
 //                            [--les vreman|wale|none] [--advection central|quick] [--retraction 0]
 //                            [--kernel roma|peskin|hat] [--iterations 3]
 //                            [--upstream 6|4] [--length 20|12] [--height 12|8] [--width 6]
-//                            [--sweep 1 [--omega-list 0.1,0.25,...]] --out DIR
+//                            [--sweep 1 [--omega-list 0.1,0.25,...]] [--fft measure|estimate]
+//                            [--checkpoint-every K] [--restart FILE] --out DIR
 //
 // L = 1 m chord (and span W = L in 3D), U = 1 m/s, omega = omega* U / L > 0 (counter-clockwise
 // about +Z). Coefficients as qs-models.md section 2 with the wind w = +X: C_D = F_x / (q A),
@@ -19,12 +20,17 @@
 // The sweep also writes coefficients.csv in the qs-models.md section 4 table format, where the
 // mean lift is the Magnus-sense magnitude (CL_mean = -s C_L,mean with s = sgn omega = +1) and
 // the mean moment is s C_M,mean.
+// A single run with --checkpoint-every K writes DIR/checkpoint.bin (atomically) every K steps: the
+// solver, the plate and this case's histories and sums. --restart FILE continues such a run (same
+// options and --threads) and ends with the same forces.csv and figures, bit for bit, as the run
+// that was never stopped (timings excepted: they add the first part's).
 #include "ibm_cases_common.h"
 
 #include "windborne/fluid/les.h"
 
 #include <array>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <sstream>
 
@@ -183,6 +189,52 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	RotationResult r;
 	r.omegaStar = omegaStar;
 	double sw = 0.0, s[6] = {0, 0, 0, 0, 0, 0};
+
+	// checkpoint and restart: the solver's state (fields, IBM bodies, FFTW wisdom) plus this loop's
+	// own (histories, sums, step count, clock); a restarted run matches the uninterrupted one bit
+	// for bit (same options and thread count)
+	const long every = opts.extraInt("checkpoint-every", 0);
+	if (every < 0)
+		throw InputError("--checkpoint-every = " + std::to_string(every) + " is out of range: must be >= 0 (steps)");
+	const std::string restart = opts.extraString("restart", "");
+	CheckpointHook hook;
+	hook.name = "forced-rotation";
+	hook.save = [&]()
+	{
+		std::vector<double> d = {omegaStar, tA, tB, double(r.steps), sw, s[0], s[1], s[2], s[3], s[4], s[5],
+		                         r.slipMax, r.clock.wall(), r.clock.cpu(), double(r.t.size())};
+		for (const std::vector<double>* v : {&r.t, &r.cd, &r.cl, &r.cm})
+			d.insert(d.end(), v->begin(), v->end());
+		return std::string(reinterpret_cast<const char*>(d.data()), d.size() * sizeof(double));
+	};
+	hook.load = [&](const std::string& bytes)
+	{
+		std::vector<double> d(bytes.size() / sizeof(double));
+		std::memcpy(d.data(), bytes.data(), d.size() * sizeof(double));
+		if (d.size() < 15 || d.size() != 15 + 4 * std::size_t(d[14]))
+			throw InputError("--restart " + restart + ": the forced-rotation record is damaged");
+		const char* names[3] = {"--omega-star ", "the averaging window starting (--transient) at t = ",
+		                        "the averaging window ending (--cycles) at t = "};
+		const double now[3] = {omegaStar, tA, tB};
+		for (int k = 0; k < 3; ++k)
+			if (d[k] != now[k])
+				throw InputError("--restart " + restart + " was written with " + names[k] + ic::shown(d[k]) +
+				                 ", this run has " + ic::shown(now[k]) + ": restart with the options of the first run");
+		r.steps = long(d[3]);
+		sw = d[4];
+		for (int k = 0; k < 6; ++k)
+			s[k] = d[5 + k];
+		r.slipMax = d[11];
+		r.clock.addSeconds(d[12], d[13]);
+		const std::size_t n = std::size_t(d[14]);
+		std::vector<double>* v[4] = {&r.t, &r.cd, &r.cl, &r.cm};
+		for (int k = 0; k < 4; ++k)
+			v[k]->assign(d.begin() + 15 + k * n, d.begin() + 15 + (k + 1) * n);
+	};
+	solver.addCheckpointHook(hook);
+	if (!restart.empty())
+		solver.loadCheckpoint(restart);
+
 	while (opts.steps >= 0 ? r.steps < opts.steps : solver.time() < tB - 1e-12)
 	{
 		double dt = opts.dt;
@@ -217,6 +269,8 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 			sw += h;
 			r.slipMax = std::max(r.slipMax, rig->ibm->loads(rig->id).slipAfter / rig->U);
 		}
+		if (every > 0 && r.steps % every == 0)
+			solver.saveCheckpoint(opts.path("checkpoint.bin"));
 	}
 	r.cells = solver.grid().cells();
 	r.cycles = sw / period;
@@ -266,6 +320,8 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
               "plate spun about its span axis; --omega-star W, --dim 2|3, --sweep 1 for the coefficient table")
 {
 	const bool sweep = opts.extraInt("sweep", 0) != 0;
+	if (sweep && (opts.has("checkpoint-every") || opts.has("restart")))
+		throw InputError("--checkpoint-every and --restart work on single runs, not with --sweep 1");
 	if (!sweep)
 	{
 		const RotationResult r = runOne(opts, opts.extraDouble("omega-star", 0.75));

@@ -3,7 +3,7 @@
 #ifndef WINDBORNE_DEMOS_IBM_CASES_COMMON_H
 #define WINDBORNE_DEMOS_IBM_CASES_COMMON_H
 
-#include "box_cases_common.h"
+#include "solver_options.h"
 #include "fluid_case.h"
 #include "plot.h"
 #include "step_clock.h"
@@ -53,7 +53,7 @@ inline std::string lesTunnelSettings(wb::fluid::SolverDef& def, const FluidCaseO
 	def.nu = U * L / re;
 	def.rho = 1.0;
 	def.threads = opts.threads;
-	def.advection = box::advectionOption(opts);
+	numerics::applyOptions(def, opts);
 	return def.advection == wb::fluid::Advection::Quick ? "quick" : "central";
 }
 

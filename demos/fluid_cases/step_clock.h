@@ -1,5 +1,5 @@
 // wb_fluid cases: the one clock of the stepping loops and the cost figures of summary.json.
-// Header-only, included by box_cases_common.h and ibm_cases_common.h.
+// Header-only, included by solver_options.h and ibm_cases_common.h.
 #ifndef WINDBORNE_DEMOS_STEP_CLOCK_H
 #define WINDBORNE_DEMOS_STEP_CLOCK_H
 
@@ -39,6 +39,12 @@ public:
 	{
 		m_wall += other.m_wall;
 		m_cpu += other.m_cpu;
+	}
+	// adds seconds measured elsewhere (the part of a run before its restart) [s]
+	void addSeconds(double wall, double cpu)
+	{
+		m_wall += wall;
+		m_cpu += cpu;
 	}
 	double wall() const { return m_wall; }  // [s]
 	double cpu() const { return m_cpu; }    // [s]

@@ -4,7 +4,7 @@
 //   3D (--dim 3): Brachet et al. (1983) Re 1600 case, u = sin x cos y cos z, v = -cos x sin y cos z,
 //      w = 0 in (2 pi)^3; writes energy.csv (t, E, -dE/dt, nu <grad u : grad u>) and reports the
 //      peak dissipation and its time (literature: about 0.0127-0.013 near t = 9, C.1).
-#include "box_cases_common.h"
+#include "solver_options.h"
 #include "fluid_case.h"
 
 #include "windborne/fluid/io.h"
@@ -17,7 +17,7 @@
 namespace {
 
 using namespace wb::fluid;
-namespace box = wb::fluid_cases::box;
+namespace numerics = wb::fluid_cases::numerics;
 
 const double kPi = 3.14159265358979323846;
 
@@ -52,7 +52,7 @@ WB_FLUID_CASE(runTaylorGreen, "taylor-green",
 	SolverDef d = tgvDef(dim, n, re, opts.threads);
 	d.cfl = opts.extraDouble("cfl", 0.5);
 	d.implicit_viscosity = opts.extraInt("implicit", 0) != 0;
-	d.advection = box::advectionOption(opts);
+	numerics::applyOptions(d, opts);
 	Solver s(d);
 	const Grid& g = s.grid();
 	for (int k = 0; k < g.nz; ++k)

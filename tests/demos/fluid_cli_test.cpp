@@ -191,3 +191,60 @@ TEST(FluidCli, FreeRotationBadInput)
 	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("--omega-star = -0.5"), std::string::npos) << r.err;
 }
+
+// forced rotation, checkpoint and restart: a run restarted from its last checkpoint ends with the
+// same forces.csv and figures, bit for bit, as the run itself; a restart with other options is an
+// error naming the option
+TEST(FluidCli, ForcedRotationRestartIsBitForBit)
+{
+	TempDir dir("wb_fluid_fr_restart");
+	const std::vector<std::string> args = {"forced-rotation", "--dim", "2", "--n", "6", "--omega-star", "2.5", "--cycles",
+		"3", "--transient", "0.5", "--upstream", "3", "--length", "10", "--height", "6", "--threads", "1"};
+	auto with = [&](std::vector<std::string> extra)
+	{
+		std::vector<std::string> a = args;
+		a.insert(a.end(), extra.begin(), extra.end());
+		return a;
+	};
+	auto r = runTool("wb_fluid", with({"--checkpoint-every", "200", "--out", dir.file("a")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const std::string jsA = readText(dir.file("a/summary.json"));
+	ASSERT_GT(jsonNumber(jsA, "steps"), 250.0);  // 331 measured: the checkpoint is from step 200
+	r = runTool("wb_fluid", with({"--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("b")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const std::string jsB = readText(dir.file("b/summary.json"));
+	EXPECT_EQ(readText(dir.file("a/forces.csv")), readText(dir.file("b/forces.csv")));
+	for (const char* key : {"steps", "cd_mean", "cl_mean", "cm_mean", "cm_rms", "cycles_averaged", "cm_mean_stderr"})
+		EXPECT_EQ(jsonNumber(jsA, key), jsonNumber(jsB, key)) << key;
+	const auto perRotation = [](const std::string& js)
+	{ return js.substr(js.find("\"cm_per_rotation\""), js.find(']', js.find("\"cm_per_rotation\"")) - js.find("\"cm_per_rotation\"")); };
+	EXPECT_EQ(perRotation(jsA), perRotation(jsB));
+	r = runTool("wb_fluid", with({"--omega-star", "2.4", "--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("c")}), dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("was written with --omega-star 2.5, this run has 2.4"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", with({"--sweep", "1", "--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("c")}), dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("not with --sweep 1"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", with({"--checkpoint-every", "-3", "--out", dir.file("c")}), dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--checkpoint-every = -3 is out of range"), std::string::npos) << r.err;
+}
+
+// --fft estimate: two fresh runs give the same numbers bit for bit (FFTW_MEASURE may not, as it
+// picks its plans by timing); --fft takes only measure or estimate
+TEST(FluidCli, FftEstimateMakesFreshRunsIdentical)
+{
+	TempDir dir("wb_fluid_fft");
+	for (const char* out : {"a", "b"})
+	{
+		const auto r = runTool("wb_fluid", {"forced-rotation", "--dim", "2", "--n", "6", "--omega-star", "1.2", "--cycles", "1",
+			"--transient", "0.5", "--upstream", "3", "--length", "10", "--height", "6", "--threads", "1", "--fft", "estimate",
+			"--out", dir.file(out)}, dir);
+		ASSERT_EQ(r.exitCode, 0) << r.err;
+	}
+	EXPECT_EQ(readText(dir.file("a/forces.csv")), readText(dir.file("b/forces.csv")));
+	EXPECT_GT(readText(dir.file("a/forces.csv")).size(), 1000u);
+	const auto r = runTool("wb_fluid", {"cavity", "--n", "8", "--steps", "2", "--fft", "patient", "--out", dir.file("c")}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--fft = 'patient' is out of range: must be one of measure, estimate"), std::string::npos) << r.err;
+}

@@ -1,0 +1,27 @@
+// wb_fluid: the numerics options every case shares, parsed in one place (the clock is step_clock.h).
+//   --advection central|quick   convective scheme (default central)
+//   --fft measure|estimate      FFTW planning (default measure: fastest plans, chosen by timing, so
+//                               two fresh runs may differ at round-off; estimate: the same plans
+//                               every run, for bit-for-bit comparisons of fresh runs)
+// Header-only, like ibm_cases_common.h.
+#ifndef WINDBORNE_DEMOS_SOLVER_OPTIONS_H
+#define WINDBORNE_DEMOS_SOLVER_OPTIONS_H
+
+#include "fluid_case.h"
+#include "step_clock.h"
+
+#include "windborne/fluid/solver.h"
+
+namespace wb::fluid_cases::numerics {
+
+// sets def.advection and def.fft_measure from --advection and --fft
+inline void applyOptions(wb::fluid::SolverDef& def, const FluidCaseOptions& opts)
+{
+	const std::string adv = opts.extraChoice("advection", "central", {"central", "quick"});
+	def.advection = adv == "quick" ? wb::fluid::Advection::Quick : wb::fluid::Advection::Central;
+	def.fft_measure = opts.extraChoice("fft", "measure", {"measure", "estimate"}) == "measure";
+}
+
+}  // namespace wb::fluid_cases::numerics
+
+#endif
