@@ -102,6 +102,23 @@ double standardError(const std::vector<double>& x)
 	return std::sqrt(v / double(x.size()));
 }
 
+// The next step [s]: --dt (fixed, > 0) or the adaptive one, shortened to land exactly on the
+// averaging window's edges tA and tB [s], so that the averages cover whole rotations; the last two
+// steps before an edge share the remainder, so no step is shorter than dt/2 (a tiny step would
+// turn the previous step's residual slip into a force spike)
+double windowStep(const Solver& solver, double fixedDt, double tA, double tB)
+{
+	double dt = fixedDt > 0.0 ? fixedDt : solver.adaptiveDt();
+	const double t0 = solver.time();
+	const double edge = t0 < tA - 1e-9 * dt ? tA : tB;
+	const double rem = edge - t0;
+	if (rem <= dt)
+		dt = rem;
+	else if (rem < 2.0 * dt)
+		dt = 0.5 * rem;
+	return dt;
+}
+
 // The rotating-plate rig shared by forced-rotation and free-rotation: the tunnel box, the LES
 // and the plate (span along +Z through the origin) spinning at omega* U / L about +Z.
 struct PlateRig
@@ -237,19 +254,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 
 	while (opts.steps >= 0 ? r.steps < opts.steps : solver.time() < tB - 1e-12)
 	{
-		double dt = opts.dt;
-		if (dt <= 0.0)
-			dt = solver.adaptiveDt();
-		// land exactly on the window edges so that the averages cover whole rotations; the last
-		// two steps before an edge share the remainder, so no step is shorter than dt/2 (a tiny
-		// step would turn the previous step's residual slip into a force spike)
-		const double t0 = solver.time();
-		const double edge = t0 < tA - 1e-9 * dt ? tA : tB;
-		const double rem = edge - t0;
-		if (rem <= dt)
-			dt = rem;
-		else if (rem < 2.0 * dt)
-			dt = 0.5 * rem;
+		const double dt = windowStep(solver, opts.dt, tA, tB);
 		r.clock.time([&] { solver.step(dt); });
 		++r.steps;
 		const std::array<double, 3> c = rig->coefficients();
@@ -447,14 +452,7 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	std::vector<double> ts, ws, cms;
 	while (opts.steps >= 0 ? steps < opts.steps : solver.time() < tB - 1e-12)
 	{
-		double dt = opts.dt > 0.0 ? opts.dt : solver.adaptiveDt();
-		const double t0 = solver.time();
-		const double edge = t0 < tA - 1e-9 * dt ? tA : tB;
-		const double rem = edge - t0;
-		if (rem <= dt)
-			dt = rem;
-		else if (rem < 2.0 * dt)
-			dt = 0.5 * rem;
+		const double dt = windowStep(solver, opts.dt, tA, tB);
 		clock.time([&] { solver.step(dt); });
 		++steps;
 		const double h = solver.lastDt();
