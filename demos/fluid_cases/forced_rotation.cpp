@@ -418,9 +418,10 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 // hydrodynamic torque about the centroid (forcing plus internal-fluid part) and I = I* rho L^4 W
 // (W = L in 3D, unit depth in 2D). Each step uses the angular velocity set after the previous
 // one (explicit coupling, stable while the fluid's added inertia, about pi rho L^4 W / 128, stays
-// well below I). A plate started at --omega-star W0 should settle where the forced-rotation mean
-// moment crosses zero, with an oscillation at twice the rotation frequency whose size falls as I*
-// grows.
+// well below I). A heavy plate started at --omega-star W0 moves towards the rate where the
+// forced-rotation mean moment crosses zero (2D L/12, I* = 2: it ends within 0.50-0.72 of a forced
+// zero at 0.66, docs/validation/forced-rotation.md), with an oscillation at twice the rotation
+// frequency whose size falls as I* grows; a light one (the default) may stall and swing instead.
 WB_FLUID_CASE(runFreeRotation, "free-rotation",
               "plate free to spin about its fixed span axis; --inertia I*, --omega-star W0 (start), --t-end, --t-avg")
 {
@@ -475,8 +476,8 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 		// the solid's response to the step's mean torque
 		omega += ibm.loads(rig->id).M_W.z() / inertia * h;
 		if (!std::isfinite(omega))
-			throw SolverError("free-rotation: the angular velocity is not finite at t = " +
-			                                ic::shown(solver.time()) + " s");
+			throw SolverError("free-rotation: the angular velocity is not finite at t = " + ic::shown(solver.time()) +
+			                  " s (step " + std::to_string(steps) + ")");
 		RigidState st = ibm.state(rig->id);
 		st.w_WB = Eigen::Vector3d(0.0, 0.0, omega);
 		ibm.updateBody(rig->id, st);
