@@ -449,8 +449,7 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	double omega = omega0 * U / L, angle = 0.0, angleA = 0.0;
 	double sw = 0.0, sW = 0.0, sW2 = 0.0, s[3] = {0, 0, 0};
 	double wMin = 1e300, wMax = -1e300, slipMax = 0.0;
-	std::vector<std::vector<double>> rows;
-	std::vector<double> ts, ws, cms;
+	std::vector<double> ts, ws, cds, cls, cms;  // per step: t U / L, omega*, C_D, C_L, C_M
 	while (opts.steps >= 0 ? steps < opts.steps : solver.time() < tB - 1e-12)
 	{
 		const double dt = windowStep(solver, opts.dt, tA, tB);
@@ -481,11 +480,15 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 		RigidState st = ibm.state(rig->id);
 		st.w_WB = Eigen::Vector3d(0.0, 0.0, omega);
 		ibm.updateBody(rig->id, st);
-		rows.push_back({solver.time(), wStep, c[0], c[1], c[2]});
 		ts.push_back(solver.time() * U / L);
 		ws.push_back(wStep);
+		cds.push_back(c[0]);
+		cls.push_back(c[1]);
 		cms.push_back(c[2]);
 	}
+	std::vector<std::vector<double>> rows;
+	for (std::size_t i = 0; i < ts.size(); ++i)
+		rows.push_back({ts[i], ws[i], cds[i], cls[i], cms[i]});
 	writeCsv(opts.path("rotation.csv"), {"t", "omega_star", "cd", "cl", "cm"}, rows);
 	ic::plotHistory(opts.path("free_rotation.png"), "free rotation about the span axis", ts, {ws, cms},
 	                {"omega* = omega L / U", "C_M"}, "t U / L", ts.empty() ? 0.0 : 0.25 * ts.back());

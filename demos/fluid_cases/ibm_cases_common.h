@@ -150,7 +150,6 @@ inline void plotHistory(const std::string& path, const std::string& title, const
 	canvas.writePng(path);
 }
 
-// refuses non-positive / non-finite numeric options with the option's name and the range
 // a number for an error message, as the user would type it (%.10g: 2, 0.55, 1e+05)
 inline std::string shown(double v)
 {
@@ -159,6 +158,7 @@ inline std::string shown(double v)
 	return buf;
 }
 
+// refuses non-positive / non-finite numeric options with the option's name and the range
 inline double positiveOption(const FluidCaseOptions& opts, const std::string& key, double fallback)
 {
 	const double v = opts.extraDouble(key, fallback);

@@ -35,11 +35,7 @@ public:
 		m_cpu += wb::processCpuSeconds() - c0;
 	}
 	// adds another clock's totals (a sweep of runs)
-	void add(const StepClock& other)
-	{
-		m_wall += other.m_wall;
-		m_cpu += other.m_cpu;
-	}
+	void add(const StepClock& other) { addSeconds(other.m_wall, other.m_cpu); }
 	// adds seconds measured elsewhere (the part of a run before its restart) [s]
 	void addSeconds(double wall, double cpu)
 	{
