@@ -31,6 +31,7 @@
 #include <array>
 #include <cstdio>
 #include <cstring>
+#include <functional>
 #include <memory>
 #include <sstream>
 
@@ -191,6 +192,80 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	return rig;
 }
 
+// --checkpoint-every K (steps, 0 = none) and --restart FILE of the single-run cases
+struct CheckpointOptions
+{
+	long every = 0;
+	std::string restart;
+};
+
+CheckpointOptions checkpointOptions(const wb::fluid_cases::FluidCaseOptions& opts)
+{
+	CheckpointOptions ck;
+	ck.every = opts.extraInt("checkpoint-every", 0);
+	if (ck.every < 0)
+		throw InputError("--checkpoint-every = " + std::to_string(ck.every) + " is out of range: must be >= 0 (steps)");
+	ck.restart = opts.extraString("restart", "");
+	return ck;
+}
+
+// A case loop's own part of a checkpoint, stored by a CheckpointHook beside the solver's fields so
+// that a restarted run ends bit for bit as the run that was never stopped (same options and
+// --threads). It holds the settings a restart must share (compared exactly; a mismatch is an
+// InputError naming the option), the loop's running scalars and its per-step series (equal
+// lengths), all as doubles: [settings, scalars, series length, settings..., scalars..., series...].
+struct CaseState
+{
+	std::string name;                                       // the hook's name, e.g. "free-rotation"
+	std::vector<std::pair<std::string, double>> settings;  // (how the option reads, value)
+	std::function<std::vector<double>()> getScalars;
+	std::function<void(const std::vector<double>&)> setScalars;
+	std::vector<std::vector<double>*> series;
+
+	// registers the hook and, when restart names a file, loads it
+	void attach(Solver& solver, const std::string& restart)
+	{
+		CheckpointHook hook;
+		hook.name = name;
+		// copies: the hook may outlive this object
+		hook.save = [settings = settings, getScalars = getScalars, series = series]()
+		{
+			const std::vector<double> sc = getScalars();
+			const std::size_t len = series.empty() ? 0 : series[0]->size();
+			std::vector<double> d = {double(settings.size()), double(sc.size()), double(len)};
+			for (const auto& kv : settings)
+				d.push_back(kv.second);
+			d.insert(d.end(), sc.begin(), sc.end());
+			for (const std::vector<double>* v : series)
+				d.insert(d.end(), v->begin(), v->end());
+			return std::string(reinterpret_cast<const char*>(d.data()), d.size() * sizeof(double));
+		};
+		hook.load = [name = name, settings = settings, getScalars = getScalars, setScalars = setScalars,
+		             series = series, restart](const std::string& bytes)
+		{
+			std::vector<double> d(bytes.size() / sizeof(double));
+			std::memcpy(d.data(), bytes.data(), d.size() * sizeof(double));
+			const std::size_t nScalars = getScalars().size();
+			const bool fits = d.size() >= 3 && d[0] == double(settings.size()) && d[1] == double(nScalars) &&
+			                  d[2] >= 0.0 && d.size() == 3 + settings.size() + nScalars + series.size() * std::size_t(d[2]);
+			if (!fits || bytes.size() % sizeof(double) != 0)
+				throw InputError("--restart " + restart + ": its " + name + " record does not fit this case (damaged, or written by another version of wb_fluid)");
+			for (std::size_t k = 0; k < settings.size(); ++k)
+				if (d[3 + k] != settings[k].second)
+					throw InputError("--restart " + restart + " was written with " + settings[k].first + ic::shown(d[3 + k]) +
+					                 ", this run has " + ic::shown(settings[k].second) +
+					                 ": restart with the options of the first run");
+			const std::size_t s0 = 3 + settings.size(), v0 = s0 + nScalars, len = std::size_t(d[2]);
+			setScalars(std::vector<double>(d.begin() + s0, d.begin() + v0));
+			for (std::size_t k = 0; k < series.size(); ++k)
+				series[k]->assign(d.begin() + v0 + k * len, d.begin() + v0 + (k + 1) * len);
+		};
+		solver.addCheckpointHook(hook);
+		if (!restart.empty())
+			solver.loadCheckpoint(restart);
+	}
+};
+
 RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omegaStar)
 {
 	if (!(omegaStar > 0.0 && omegaStar <= 10.0))
@@ -208,49 +283,26 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	double sw = 0.0, s[6] = {0, 0, 0, 0, 0, 0};
 
 	// checkpoint and restart: the solver's state (fields, IBM bodies, FFTW wisdom) plus this loop's
-	// own (histories, sums, step count, clock); a restarted run matches the uninterrupted one bit
-	// for bit (same options and thread count)
-	const long every = opts.extraInt("checkpoint-every", 0);
-	if (every < 0)
-		throw InputError("--checkpoint-every = " + std::to_string(every) + " is out of range: must be >= 0 (steps)");
-	const std::string restart = opts.extraString("restart", "");
-	CheckpointHook hook;
-	hook.name = "forced-rotation";
-	hook.save = [&]()
+	// own (histories, sums, step count, clock)
+	const CheckpointOptions ck = checkpointOptions(opts);
+	CaseState state;
+	state.name = "forced-rotation";
+	state.settings = {{"--omega-star ", omegaStar},
+	                  {"the averaging window starting (--transient) at t = ", tA},
+	                  {"the averaging window ending (--cycles) at t = ", tB}};
+	state.getScalars = [&]() -> std::vector<double>
+	{ return {double(r.steps), sw, s[0], s[1], s[2], s[3], s[4], s[5], r.slipMax, r.clock.wall(), r.clock.cpu()}; };
+	state.setScalars = [&](const std::vector<double>& d)
 	{
-		std::vector<double> d = {omegaStar, tA, tB, double(r.steps), sw, s[0], s[1], s[2], s[3], s[4], s[5],
-		                         r.slipMax, r.clock.wall(), r.clock.cpu(), double(r.t.size())};
-		for (const std::vector<double>* v : {&r.t, &r.cd, &r.cl, &r.cm})
-			d.insert(d.end(), v->begin(), v->end());
-		return std::string(reinterpret_cast<const char*>(d.data()), d.size() * sizeof(double));
-	};
-	hook.load = [&](const std::string& bytes)
-	{
-		std::vector<double> d(bytes.size() / sizeof(double));
-		std::memcpy(d.data(), bytes.data(), d.size() * sizeof(double));
-		if (d.size() < 15 || d.size() != 15 + 4 * std::size_t(d[14]))
-			throw InputError("--restart " + restart + ": the forced-rotation record is damaged");
-		const char* names[3] = {"--omega-star ", "the averaging window starting (--transient) at t = ",
-		                        "the averaging window ending (--cycles) at t = "};
-		const double now[3] = {omegaStar, tA, tB};
-		for (int k = 0; k < 3; ++k)
-			if (d[k] != now[k])
-				throw InputError("--restart " + restart + " was written with " + names[k] + ic::shown(d[k]) +
-				                 ", this run has " + ic::shown(now[k]) + ": restart with the options of the first run");
-		r.steps = long(d[3]);
-		sw = d[4];
+		r.steps = long(d[0]);
+		sw = d[1];
 		for (int k = 0; k < 6; ++k)
-			s[k] = d[5 + k];
-		r.slipMax = d[11];
-		r.clock.addSeconds(d[12], d[13]);
-		const std::size_t n = std::size_t(d[14]);
-		std::vector<double>* v[4] = {&r.t, &r.cd, &r.cl, &r.cm};
-		for (int k = 0; k < 4; ++k)
-			v[k]->assign(d.begin() + 15 + k * n, d.begin() + 15 + (k + 1) * n);
+			s[k] = d[2 + k];
+		r.slipMax = d[8];
+		r.clock.addSeconds(d[9], d[10]);
 	};
-	solver.addCheckpointHook(hook);
-	if (!restart.empty())
-		solver.loadCheckpoint(restart);
+	state.series = {&r.t, &r.cd, &r.cl, &r.cm};
+	state.attach(solver, ck.restart);
 
 	while (opts.steps >= 0 ? r.steps < opts.steps : solver.time() < tB - 1e-12)
 	{
@@ -274,7 +326,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 			sw += h;
 			r.slipMax = std::max(r.slipMax, rig->ibm->loads(rig->id).slipAfter / rig->U);
 		}
-		if (every > 0 && r.steps % every == 0)
+		if (ck.every > 0 && r.steps % ck.every == 0)
 			solver.saveCheckpoint(opts.path("checkpoint.bin"));
 	}
 	r.cells = solver.grid().cells();
@@ -422,6 +474,8 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 // forced-rotation mean moment crosses zero (2D L/12, I* = 2: it ends within 0.50-0.72 of a forced
 // zero at 0.66, docs/validation/forced-rotation.md), with an oscillation at twice the rotation
 // frequency whose size falls as I* grows; a light one (the default) may stall and swing instead.
+// --checkpoint-every K and --restart FILE work as in forced-rotation (same options and --threads;
+// a restart with another --omega-star, --inertia, --t-end or --t-avg is refused).
 WB_FLUID_CASE(runFreeRotation, "free-rotation",
               "plate free to spin about its fixed span axis; --inertia I*, --omega-star W0 (start), --t-end, --t-avg")
 {
@@ -450,6 +504,33 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	double sw = 0.0, sW = 0.0, sW2 = 0.0, s[3] = {0, 0, 0};
 	double wMin = 1e300, wMax = -1e300, slipMax = 0.0;
 	std::vector<double> ts, ws, cds, cls, cms;  // per step: t U / L, omega*, C_D, C_L, C_M
+	const CheckpointOptions ck = checkpointOptions(opts);
+	CaseState state;
+	state.name = "free-rotation";
+	state.settings = {{"--omega-star ", omega0},
+	                  {"--inertia ", inertiaStar},
+	                  {"--t-end ", tEnd},
+	                  {"--t-avg ", tAvg}};
+	state.getScalars = [&]() -> std::vector<double>
+	{ return {double(steps), omega, angle, angleA, sw, sW, sW2, s[0], s[1], s[2], wMin, wMax, slipMax, clock.wall(), clock.cpu()}; };
+	state.setScalars = [&](const std::vector<double>& d)
+	{
+		steps = long(d[0]);
+		omega = d[1];
+		angle = d[2];
+		angleA = d[3];
+		sw = d[4];
+		sW = d[5];
+		sW2 = d[6];
+		for (int k = 0; k < 3; ++k)
+			s[k] = d[7 + k];
+		wMin = d[10];
+		wMax = d[11];
+		slipMax = d[12];
+		clock.addSeconds(d[13], d[14]);
+	};
+	state.series = {&ts, &ws, &cds, &cls, &cms};
+	state.attach(solver, ck.restart);
 	while (opts.steps >= 0 ? steps < opts.steps : solver.time() < tB - 1e-12)
 	{
 		const double dt = windowStep(solver, opts.dt, tA, tB);
@@ -485,6 +566,8 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 		cds.push_back(c[0]);
 		cls.push_back(c[1]);
 		cms.push_back(c[2]);
+		if (ck.every > 0 && steps % ck.every == 0)
+			solver.saveCheckpoint(opts.path("checkpoint.bin"));
 	}
 	std::vector<std::vector<double>> rows;
 	for (std::size_t i = 0; i < ts.size(); ++i)

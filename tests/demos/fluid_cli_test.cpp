@@ -230,6 +230,39 @@ TEST(FluidCli, ForcedRotationRestartIsBitForBit)
 	EXPECT_NE(r.err.find("--checkpoint-every = -3 is out of range"), std::string::npos) << r.err;
 }
 
+// free rotation, checkpoint and restart: the run restarted from its last checkpoint (step 300 of
+// 387, inside the averaging window) ends with the same rotation.csv and window figures, bit for
+// bit; a restart with another --inertia is refused, naming it
+TEST(FluidCli, FreeRotationRestartIsBitForBit)
+{
+	TempDir dir("wb_fluid_free_restart");
+	const std::vector<std::string> args = {"free-rotation", "--dim", "2", "--n", "6", "--omega-star", "0.9", "--inertia",
+		"1", "--t-end", "12", "--t-avg", "6", "--upstream", "3", "--length", "10", "--height", "6", "--threads", "1"};
+	auto with = [&](std::vector<std::string> extra)
+	{
+		std::vector<std::string> a = args;
+		a.insert(a.end(), extra.begin(), extra.end());
+		return a;
+	};
+	auto r = runTool("wb_fluid", with({"--checkpoint-every", "150", "--out", dir.file("a")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const std::string jsA = readText(dir.file("a/summary.json"));
+	ASSERT_GT(jsonNumber(jsA, "steps"), 310.0);  // 387 measured
+	r = runTool("wb_fluid", with({"--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("b")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const std::string jsB = readText(dir.file("b/summary.json"));
+	EXPECT_EQ(readText(dir.file("a/rotation.csv")), readText(dir.file("b/rotation.csv")));
+	for (const char* key : {"steps", "omega_star_mean", "omega_star_std", "omega_star_min", "omega_star_max",
+	                        "omega_star_end", "rotations_averaged", "cd_mean", "cl_mean", "cm_mean", "slip_after_forcing_max"})
+		EXPECT_EQ(jsonNumber(jsA, key), jsonNumber(jsB, key)) << key;
+	std::vector<std::string> other = args;
+	other[8] = "1.5";  // --inertia
+	other.insert(other.end(), {"--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("c")});
+	r = runTool("wb_fluid", other, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("was written with --inertia 1, this run has 1.5"), std::string::npos) << r.err;
+}
+
 // --fft estimate: two fresh runs give the same numbers bit for bit (FFTW_MEASURE may not, as it
 // picks its plans by timing); --fft takes only measure or estimate
 TEST(FluidCli, FftEstimateMakesFreshRunsIdentical)
