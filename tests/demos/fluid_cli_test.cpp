@@ -25,6 +25,32 @@ double jsonNumber(const std::string& json, const std::string& key)
 	return std::strtod(json.c_str() + at + key.size() + 3, nullptr);
 }
 
+// the numbers of the array after "key": [ ... ] in a flat JSON object (empty when absent; a
+// test failure when an entry is not a number)
+std::vector<double> jsonArray(const std::string& json, const std::string& key)
+{
+	std::vector<double> out;
+	const std::size_t at = json.find("\"" + key + "\": [");
+	if (at == std::string::npos)
+		return out;
+	const char* p = json.c_str() + json.find('[', at) + 1;
+	while (*p != ']')
+	{
+		char* end = nullptr;
+		const double v = std::strtod(p, &end);
+		if (end == p)
+		{
+			ADD_FAILURE() << "\"" << key << "\" holds a non-number at: " << std::string(p).substr(0, 20);
+			break;
+		}
+		out.push_back(v);
+		p = end;
+		while (*p == ',' || *p == ' ')
+			++p;
+	}
+	return out;
+}
+
 }  // namespace
 
 TEST(FluidCli, TaylorGreen2dSummary)
@@ -111,19 +137,7 @@ TEST(FluidCli, ForcedRotationPerRotationMoments)
 	ASSERT_EQ(r.exitCode, 0) << r.err;
 	const std::string js = readText(dir.file("summary.json"));
 	EXPECT_NEAR(jsonNumber(js, "cycles_averaged"), 3.0, 1e-9);
-	const std::size_t at = js.find("\"cm_per_rotation\": [");
-	ASSERT_NE(at, std::string::npos);
-	std::vector<double> cm;
-	const char* p = js.c_str() + js.find('[', at) + 1;
-	while (*p != ']')
-	{
-		char* end = nullptr;
-		cm.push_back(std::strtod(p, &end));
-		ASSERT_NE(end, p);
-		p = end;
-		while (*p == ',' || *p == ' ')
-			++p;
-	}
+	const std::vector<double> cm = jsonArray(js, "cm_per_rotation");
 	ASSERT_EQ(cm.size(), 3u);
 	const double mean = (cm[0] + cm[1] + cm[2]) / 3.0;
 	const double cmMean = jsonNumber(js, "cm_mean");
@@ -216,9 +230,8 @@ TEST(FluidCli, ForcedRotationRestartIsBitForBit)
 	EXPECT_EQ(readText(dir.file("a/forces.csv")), readText(dir.file("b/forces.csv")));
 	for (const char* key : {"steps", "cd_mean", "cl_mean", "cm_mean", "cm_rms", "cycles_averaged", "cm_mean_stderr"})
 		EXPECT_EQ(jsonNumber(jsA, key), jsonNumber(jsB, key)) << key;
-	const auto perRotation = [](const std::string& js)
-	{ return js.substr(js.find("\"cm_per_rotation\""), js.find(']', js.find("\"cm_per_rotation\"")) - js.find("\"cm_per_rotation\"")); };
-	EXPECT_EQ(perRotation(jsA), perRotation(jsB));
+	EXPECT_EQ(jsonArray(jsA, "cm_per_rotation"), jsonArray(jsB, "cm_per_rotation"));
+	EXPECT_EQ(jsonArray(jsA, "cm_per_rotation").size(), 3u);  // --cycles 3
 	r = runTool("wb_fluid", with({"--omega-star", "2.4", "--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("c")}), dir);
 	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("was written with --omega-star 2.5, this run has 2.4"), std::string::npos) << r.err;
