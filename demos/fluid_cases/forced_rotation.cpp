@@ -8,7 +8,7 @@
 //                            [--kernel roma|peskin|hat] [--iterations 3]
 //                            [--upstream 6|4] [--length 20|12] [--height 12|8] [--width 6]
 //                            [--sweep 1 [--omega-list 0.1,0.25,...]] [--fft measure|estimate]
-//                            [--checkpoint-every K] [--restart FILE] --out DIR
+//                            [--phase-bins 12] [--checkpoint-every K] [--restart FILE] --out DIR
 //
 // L = 1 m chord (and span W = L in 3D), U = 1 m/s, omega = omega* U / L > 0 (counter-clockwise
 // about +Z). Coefficients as qs-models.md section 2 with the wind w = +X: C_D = F_x / (q A),
@@ -16,7 +16,10 @@
 // (2D: A = L per unit depth). Means and rms (sqrt of the mean square, which includes the mean,
 // as qs-models.md section 4) are time averages over whole rotations after the transient ones;
 // a single run also reports the mean C_M of each measured rotation (cm_per_rotation) and the
-// standard error of their mean (cm_mean_stderr), the scatter the sign of C_M must be read against.
+// standard error of their mean (cm_mean_stderr), the scatter the sign of C_M must be read against,
+// and phase.csv / forced_rotation_phase.png: the window means of C_D, C_L, C_M in --phase-bins
+// (default 12) equal bins of the angle of attack alpha = omega t mod 180 deg, the angle from the
+// wind (+X) to the chord (0 edge-on at t = 0, 90 broadside), as the seed's Fig. 9 plots them.
 // The sweep also writes coefficients.csv in the qs-models.md section 4 table format, where the
 // mean lift is the Magnus-sense magnitude (CL_mean = -s C_L,mean with s = sgn omega = +1) and
 // the mean moment is s C_M,mean.
@@ -55,6 +58,8 @@ struct RotationResult
 	// mean C_M of each measured rotation, and the standard error of their mean (NaN below two)
 	std::vector<double> cmPerRotation;
 	double cmStdErr = 0.0;
+	// phase means of C_D, C_L, C_M over the window, bins of the angle of attack (phaseMeans)
+	std::vector<double> alphaDeg, cdPhase, clPhase, cmPhase;
 };
 
 // Means of c over the whole rotations [tA + k P, tA + (k + 1) P] of [tA, tB]: step i covers
@@ -85,6 +90,40 @@ std::vector<double> perRotationMeans(const std::vector<double>& t, const std::ve
 	for (int k = 0; k < n; ++k)
 		if (w[k] > 0.5 * period)  // only rotations that were run (--steps may stop early)
 			out.push_back(sum[k] / w[k]);
+	return out;
+}
+
+// Phase means: the means of c over nBins equal bins of the angle of attack alpha = omega t mod pi
+// in [0, pi) [rad] (the plate looks the same after a half turn), over the window [tA, tB] [s]. Step
+// i covers (t[i-1], t[i]] (t[-1] = 0) with its mean load c[i], split exactly between the bins it
+// crosses, so for a window of whole half turns every bin has the same weight and the mean of the
+// bins is the window mean. NaN for a bin the window does not reach.
+std::vector<double> phaseMeans(const std::vector<double>& t, const std::vector<double>& c, double tA, double tB,
+                               double omega, int nBins)
+{
+	const double binT = kPi / omega / nBins;  // time to turn through one bin [s]
+	std::vector<double> sum(nBins, 0.0), w(nBins, 0.0);
+	double prev = 0.0;
+	for (std::size_t i = 0; i < t.size(); ++i)
+	{
+		const double a = std::max(prev, tA), b = std::min(t[i], tB);
+		prev = t[i];
+		if (!(b > a))
+			continue;
+		const long k0 = long(std::floor(a / binT)), k1 = long(std::floor(b / binT));
+		for (long k = k0; k <= k1; ++k)
+		{
+			const double lo = std::max(a, double(k) * binT), hi = std::min(b, double(k + 1) * binT);
+			if (hi > lo)
+			{
+				sum[k % nBins] += c[i] * (hi - lo);
+				w[k % nBins] += hi - lo;
+			}
+		}
+	}
+	std::vector<double> out(nBins);
+	for (int k = 0; k < nBins; ++k)
+		out[k] = w[k] > 0.0 ? sum[k] / w[k] : std::nan("");
 	return out;
 }
 
@@ -272,6 +311,9 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 		throw InputError("--omega-star = " + ic::shown(omegaStar) + " is out of range: must be in (0, 10]");
 	const double cycles = ic::positiveOption(opts, "cycles", 2.0);
 	const double transient = opts.extraDouble("transient", 1.0);
+	const int phaseBins = opts.extraInt("phase-bins", 12);
+	if (phaseBins < 2 || phaseBins > 360)
+		throw InputError("--phase-bins = " + std::to_string(phaseBins) + " is out of range: must be in [2, 360]");
 	const std::unique_ptr<PlateRig> rig = makeRig(opts, omegaStar);
 	Solver& solver = *rig->solver;
 	const double omega = omegaStar * rig->U / rig->L;
@@ -344,6 +386,11 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 		r.cdMean = r.clMean = r.cmMean = r.cdRms = r.clRms = r.cmRms = std::nan("");
 	r.cmPerRotation = perRotationMeans(r.t, r.cm, tA, tB, period);
 	r.cmStdErr = standardError(r.cmPerRotation);
+	r.cdPhase = phaseMeans(r.t, r.cd, tA, tB, omega, phaseBins);
+	r.clPhase = phaseMeans(r.t, r.cl, tA, tB, omega, phaseBins);
+	r.cmPhase = phaseMeans(r.t, r.cm, tA, tB, omega, phaseBins);
+	for (int k = 0; k < phaseBins; ++k)
+		r.alphaDeg.push_back((k + 0.5) * 180.0 / phaseBins);
 	return r;
 }
 
@@ -390,6 +437,13 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		std::snprintf(title, sizeof title, "forced rotation, omega* = %.3g", r.omegaStar);
 		ic::plotHistory(opts.path("forced_rotation_forces.png"), title, r.t, {r.cd, r.cl, r.cm},
 		                {"C_D", "C_L", "C_M"}, "t U / L", r.t.empty() ? 0.0 : 0.25 * r.t.back());
+		std::vector<std::vector<double>> phaseRows;
+		for (std::size_t k = 0; k < r.alphaDeg.size(); ++k)
+			phaseRows.push_back({r.alphaDeg[k], r.cdPhase[k], r.clPhase[k], r.cmPhase[k]});
+		writeCsv(opts.path("phase.csv"), {"alpha_deg", "cd", "cl", "cm"}, phaseRows);
+		std::snprintf(title, sizeof title, "forced rotation, omega* = %.3g: phase means over the window", r.omegaStar);
+		ic::plotHistory(opts.path("forced_rotation_phase.png"), title, r.alphaDeg, {r.cdPhase, r.clPhase, r.cmPhase},
+		                {"C_D", "C_L", "C_M"}, "angle of attack alpha = omega t mod 180 [deg]");
 		result.set("cells", double(r.cells));
 		result.set("steps", double(r.steps));
 		r.clock.report(result, double(r.cells), r.steps);

@@ -148,6 +148,32 @@ TEST(FluidCli, ForcedRotationPerRotationMoments)
 	for (double c : cm)
 		v += (c - mean) * (c - mean);
 	EXPECT_NEAR(jsonNumber(js, "cm_mean_stderr"), std::sqrt(v / 2.0 / 3.0), 1e-4 * std::sqrt(v / 6.0) + 1e-9);
+	// phase means: 12 bins of the angle of attack; the window is six half turns, so every bin has
+	// the same weight and the bins average to the window means (to round-off)
+	const auto phase = readCsv(dir.file("phase.csv"));
+	EXPECT_EQ(phase.header, "alpha_deg,cd,cl,cm");
+	ASSERT_EQ(phase.rows.size(), 12u);
+	double sums[3] = {0.0, 0.0, 0.0};
+	for (std::size_t k = 0; k < 12; ++k)
+	{
+		EXPECT_DOUBLE_EQ(phase.rows[k][0], 7.5 + 15.0 * double(k));
+		for (int j = 0; j < 3; ++j)
+			sums[j] += phase.rows[k][1 + j] / 12.0;
+	}
+	const char* keys[3] = {"cd_mean", "cl_mean", "cm_mean"};
+	for (int j = 0; j < 3; ++j)
+		EXPECT_NEAR(sums[j], jsonNumber(js, keys[j]), 1e-12 * std::fabs(jsonNumber(js, keys[j])) + 1e-14) << keys[j];
+	// and they are not flat: the moment's phase swing is far larger than its mean (rms 0.6 here)
+	double lo = 1e300, hi = -1e300;
+	for (const auto& row : phase.rows)
+	{
+		lo = std::min(lo, row[3]);
+		hi = std::max(hi, row[3]);
+	}
+	EXPECT_GT(hi - lo, 0.5);
+	const auto bad = runTool("wb_fluid", {"forced-rotation", "--dim", "2", "--n", "6", "--phase-bins", "1", "--out", dir.file("bad")}, dir);
+	EXPECT_EQ(bad.exitCode, 2);
+	EXPECT_NE(bad.err.find("--phase-bins = 1 is out of range: must be in [2, 360]"), std::string::npos) << bad.err;
 }
 
 // free rotation about the span axis (fluid-benchmarks.md C.6), 2D L/12 in a 10 L x 6 L box where
@@ -228,6 +254,7 @@ TEST(FluidCli, ForcedRotationRestartIsBitForBit)
 	ASSERT_EQ(r.exitCode, 0) << r.err;
 	const std::string jsB = readText(dir.file("b/summary.json"));
 	EXPECT_EQ(readText(dir.file("a/forces.csv")), readText(dir.file("b/forces.csv")));
+	EXPECT_EQ(readText(dir.file("a/phase.csv")), readText(dir.file("b/phase.csv")));
 	for (const char* key : {"steps", "cd_mean", "cl_mean", "cm_mean", "cm_rms", "cycles_averaged", "cm_mean_stderr"})
 		EXPECT_EQ(jsonNumber(jsA, key), jsonNumber(jsB, key)) << key;
 	EXPECT_EQ(jsonArray(jsA, "cm_per_rotation"), jsonArray(jsB, "cm_per_rotation"));
