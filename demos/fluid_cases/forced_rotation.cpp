@@ -54,6 +54,10 @@ struct RotationResult
 	std::size_t cells = 0;
 	wb::fluid_cases::StepClock clock;  // the solver steps only
 	double slipMax = 0.0;
+	// max over the markers of |U_body - I u| / U on the projected field, after every step of the
+	// window: its maximum and its time mean (the no-slip the projection leaves)
+	double slipProjMax = 0.0, slipProjMean = 0.0;
+	int passes = 1;  // SolverDef::forcing_passes of the run
 	std::vector<double> t, cd, cl, cm;
 	// mean C_M of each measured rotation, and the standard error of their mean (NaN below two)
 	std::vector<double> cmPerRotation;
@@ -322,7 +326,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	const double tA = transient * period, tB = tA + cycles * period;
 	RotationResult r;
 	r.omegaStar = omegaStar;
-	double sw = 0.0, s[6] = {0, 0, 0, 0, 0, 0};
+	double sw = 0.0, s[6] = {0, 0, 0, 0, 0, 0}, slipProjSum = 0.0;
 
 	// checkpoint and restart: the solver's state (fields, IBM bodies, FFTW wisdom) plus this loop's
 	// own (histories, sums, step count, clock)
@@ -333,7 +337,10 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	                  {"the averaging window starting (--transient) at t = ", tA},
 	                  {"the averaging window ending (--cycles) at t = ", tB}};
 	state.getScalars = [&]() -> std::vector<double>
-	{ return {double(r.steps), sw, s[0], s[1], s[2], s[3], s[4], s[5], r.slipMax, r.clock.wall(), r.clock.cpu()}; };
+	{
+		return {double(r.steps), sw, s[0], s[1], s[2], s[3], s[4], s[5], r.slipMax, r.slipProjMax, slipProjSum,
+		        r.clock.wall(), r.clock.cpu()};
+	};
 	state.setScalars = [&](const std::vector<double>& d)
 	{
 		r.steps = long(d[0]);
@@ -341,7 +348,9 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 		for (int k = 0; k < 6; ++k)
 			s[k] = d[2 + k];
 		r.slipMax = d[8];
-		r.clock.addSeconds(d[9], d[10]);
+		r.slipProjMax = d[9];
+		slipProjSum = d[10];
+		r.clock.addSeconds(d[11], d[12]);
 	};
 	state.series = {&r.t, &r.cd, &r.cl, &r.cm};
 	state.attach(solver, ck.restart);
@@ -367,11 +376,15 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 			}
 			sw += h;
 			r.slipMax = std::max(r.slipMax, rig->ibm->loads(rig->id).slipAfter / rig->U);
+			const double sp = projectedSlip(solver, *rig->ibm, rig->id) / rig->U;
+			r.slipProjMax = std::max(r.slipProjMax, sp);
+			slipProjSum += sp * h;
 		}
 		if (ck.every > 0 && r.steps % ck.every == 0)
 			solver.saveCheckpoint(opts.path("checkpoint.bin"));
 	}
 	r.cells = solver.grid().cells();
+	r.passes = solver.def().forcing_passes;
 	r.cycles = sw / period;
 	if (sw > 0.0)
 	{
@@ -381,9 +394,10 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 		r.cdRms = std::sqrt(s[3] / sw);
 		r.clRms = std::sqrt(s[4] / sw);
 		r.cmRms = std::sqrt(s[5] / sw);
+		r.slipProjMean = slipProjSum / sw;
 	}
 	else
-		r.cdMean = r.clMean = r.cmMean = r.cdRms = r.clRms = r.cmRms = std::nan("");
+		r.cdMean = r.clMean = r.cmMean = r.cdRms = r.clRms = r.cmRms = r.slipProjMean = std::nan("");
 	r.cmPerRotation = perRotationMeans(r.t, r.cm, tA, tB, period);
 	r.cmStdErr = standardError(r.cmPerRotation);
 	r.cdPhase = phaseMeans(r.t, r.cd, tA, tB, omega, phaseBins);
@@ -458,6 +472,9 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		result.set("cm_per_rotation", r.cmPerRotation);
 		result.set("cm_mean_stderr", r.cmStdErr);
 		result.set("slip_after_forcing_max", r.slipMax);
+		result.set("slip_after_projection_max", r.slipProjMax);
+		result.set("slip_after_projection_mean", r.slipProjMean);
+		result.set("forcing_passes", double(r.passes));
 		return;
 	}
 	const std::vector<double> list =

@@ -3,6 +3,8 @@
 //   --fft measure|estimate      FFTW planning (default measure: fastest plans, chosen by timing, so
 //                               two fresh runs may differ at round-off; estimate: the same plans
 //                               every run, for bit-for-bit comparisons of fresh runs)
+//   --forcing-passes N          forcing-projection passes per RK stage, 1..5 (default 1;
+//                               SolverDef::forcing_passes; only cases with immersed bodies force)
 // Header-only, like ibm_cases_common.h.
 #ifndef WINDBORNE_DEMOS_SOLVER_OPTIONS_H
 #define WINDBORNE_DEMOS_SOLVER_OPTIONS_H
@@ -14,12 +16,14 @@
 
 namespace wb::fluid_cases::numerics {
 
-// sets def.advection and def.fft_measure from --advection and --fft
+// sets def.advection, def.fft_measure and def.forcing_passes from --advection, --fft and
+// --forcing-passes (the range is checked by the Solver)
 inline void applyOptions(wb::fluid::SolverDef& def, const FluidCaseOptions& opts)
 {
 	const std::string adv = opts.extraChoice("advection", "central", {"central", "quick"});
 	def.advection = adv == "quick" ? wb::fluid::Advection::Quick : wb::fluid::Advection::Central;
 	def.fft_measure = opts.extraChoice("fft", "measure", {"measure", "estimate"}) == "measure";
+	def.forcing_passes = opts.extraInt("forcing-passes", def.forcing_passes);
 }
 
 }  // namespace wb::fluid_cases::numerics

@@ -650,13 +650,13 @@ ForcingFn attachToSolver(Solver& solver, ImmersedBoundary& ibm)
 {
 	ForcingFn fn = [&ibm](Solver& s, const StageInfo& st)
 	{
-		if (st.stage == 0)
+		if (st.stage == 0 && st.pass == 0)
 			ibm.beginStep(st.t0, st.dt);
 		const Eigen::Vector3d V0 = toEigen(s.frameMotion(st.t0).velocity_W);
 		const Eigen::Vector3d V1 = toEigen(s.frameMotion(st.t_end).velocity_W);
 		// trapezoid mean of V over [t0, t_end]: exact for constant frame acceleration
 		ibm.force(componentViews(s), st.t_end, V1, 0.5 * (V0 + V1));
-		if (st.stage == 2)
+		if (st.stage == 2 && st.pass == st.passes - 1)
 			ibm.endStep(0.5 * (V0 + V1));
 	};
 	solver.setForcing(fn);

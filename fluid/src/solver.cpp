@@ -36,6 +36,8 @@ Solver::Solver(const SolverDef& def) : m_def(def), m_grid(def.grid), m_impl(std:
 		bad("rho = " + num(def.rho) + " kg/m^3 is out of range: must be finite and > 0");
 	if (!(std::isfinite(def.cfl_max) && def.cfl_max > 0.0 && def.cfl_max <= std::sqrt(3.0) + 1e-12))
 		bad("cfl_max = " + num(def.cfl_max) + " is out of range: must be in (0, sqrt(3) = 1.732]");
+	if (def.forcing_passes < 1 || def.forcing_passes > 5)
+		bad("forcing_passes = " + std::to_string(def.forcing_passes) + " is out of range: must be in [1, 5]");
 	if (!(std::isfinite(def.cfl) && def.cfl > 0.0 && def.cfl <= def.cfl_max))
 		bad("cfl = " + num(def.cfl) + " is out of range: must be in (0, cfl_max = " + num(def.cfl_max) + "]");
 	if (!(std::isfinite(def.viscous_number) && def.viscous_number > 0.0 && def.viscous_number <= kViscousLimit))

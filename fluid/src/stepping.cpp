@@ -480,18 +480,25 @@ void Solver::runStage(int k, double t0, double dt)
 		implicitViscous(A.cn, si.t_end);
 		fillVelocityGhosts(si.t_end);
 	}
-	if (m_forcingFn)
+	const int passes = m_forcingFn ? m_def.forcing_passes : 1;
+	for (int pass = 0; pass < passes; ++pass)
 	{
-		m_forcingFn(*this, si);
+		if (m_forcingFn)
+		{
+			StageInfo sp = si;
+			sp.pass = pass;
+			sp.passes = passes;
+			m_forcingFn(*this, sp);
+			fillVelocityGhosts(si.t_end);
+		}
+		if (I.hasOutflow)
+		{
+			correctOutflowFlux();
+			fillVelocityGhosts(si.t_end);
+		}
+		project(si.alpha_dt, true);
 		fillVelocityGhosts(si.t_end);
 	}
-	if (I.hasOutflow)
-	{
-		correctOutflowFlux();
-		fillVelocityGhosts(si.t_end);
-	}
-	project(si.alpha_dt, true);
-	fillVelocityGhosts(si.t_end);
 	fillScalarGhosts(m_p);
 }
 

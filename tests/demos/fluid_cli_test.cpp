@@ -255,7 +255,8 @@ TEST(FluidCli, ForcedRotationRestartIsBitForBit)
 	const std::string jsB = readText(dir.file("b/summary.json"));
 	EXPECT_EQ(readText(dir.file("a/forces.csv")), readText(dir.file("b/forces.csv")));
 	EXPECT_EQ(readText(dir.file("a/phase.csv")), readText(dir.file("b/phase.csv")));
-	for (const char* key : {"steps", "cd_mean", "cl_mean", "cm_mean", "cm_rms", "cycles_averaged", "cm_mean_stderr"})
+	for (const char* key : {"steps", "cd_mean", "cl_mean", "cm_mean", "cm_rms", "cycles_averaged", "cm_mean_stderr",
+	                        "slip_after_projection_max", "slip_after_projection_mean"})
 		EXPECT_EQ(jsonNumber(jsA, key), jsonNumber(jsB, key)) << key;
 	EXPECT_EQ(jsonArray(jsA, "cm_per_rotation"), jsonArray(jsB, "cm_per_rotation"));
 	EXPECT_EQ(jsonArray(jsA, "cm_per_rotation").size(), 3u);  // --cycles 3

@@ -95,10 +95,16 @@ double period(const std::vector<double>& t, const std::vector<double>& x, double
 
 // In a fully periodic box the fluid momentum changes only through the forcing, so the reported
 // force must equal minus the momentum change rate of the fluid, step by step, to round-off
-// (Uhlmann 2005 Eq. 32 with a static body: no internal-fluid term).
-TEST(IbmSolver, PeriodicMomentumBalanceIsExact)
+// (Uhlmann 2005 Eq. 32 with a static body: no internal-fluid term). Also with three
+// forcing-projection passes per stage: every pass's impulse is counted, once.
+class PeriodicMomentumBalance : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(PeriodicMomentumBalance, IsExact)
 {
 	SolverDef def;
+	def.forcing_passes = GetParam();
 	def.grid.dim = 2;
 	def.grid.nx = 64;
 	def.grid.ny = 48;
@@ -133,6 +139,8 @@ TEST(IbmSolver, PeriodicMomentumBalanceIsExact)
 	EXPECT_GT(meanDrag, 0.5);
 }
 
+INSTANTIATE_TEST_SUITE_P(IbmSolver, PeriodicMomentumBalance, ::testing::Values(1, 3));
+
 // no-slip at the markers: the multidirect iterations (Breugem 2012) leave a small residual, which
 // shrinks with the number of iterations; the projection then changes it only a little
 // (incremental pressure in the predictor, docs/fluid-design.md section 7)
@@ -160,6 +168,56 @@ TEST(IbmSolver, NoSlipResidualAfterIterationsAndProjection)
 	EXPECT_LT(slipIter[1], 0.7 * slipIter[0]);
 	std::printf("slip after forcing: Ns=1 %.4g, Ns=3 %.4g; after projection: %.4g, %.4g\n", slipIter[0], slipIter[1],
 	            slipProj[0], slipProj[1]);
+}
+
+// forcing-projection passes (SolverDef::forcing_passes): re-forcing the projected field brings it
+// closer to no-slip at the markers. A zero-thickness plate at 45 deg (the case where the
+// projection's pressure jump across the sheet undoes most of the forcing) and the circle; the
+// drag changes by much less than the slip does (the loads converge with the passes)
+TEST(IbmSolver, ForcingPassesReduceTheProjectedSlip)
+{
+	for (const bool sheet : {true, false})
+	{
+		double slip[2] = {0.0, 0.0}, drag[2] = {0.0, 0.0};
+		const int passes[2] = {1, 3};
+		for (int q = 0; q < 2; ++q)
+		{
+			SolverDef def = tunnel2d(96, 64, 12.0, 8.0, -3.0, 1.0, 0.01);
+			def.forcing_passes = passes[q];
+			Solver s(def);
+			uniformStart(s, 1.0);
+			ImmersedBoundary ibm = makeImmersedBoundary(s);
+			BodyDef b = circle(0.5, 0.0, 0.0);
+			if (sheet)
+			{
+				b.shape.kind = ShapeKind::Plate;
+				b.shape.size = Eigen::Vector3d(1.0, 0.0, 1.0);
+				b.state.R_WB = Eigen::AngleAxisd(0.25 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+			}
+			const int id = ibm.addBody(b);
+			attachToSolver(s, ibm);
+			for (int n = 0; n < 60; ++n)
+				s.step();
+			slip[q] = projectedSlip(s, ibm, id);
+			drag[q] = ibm.loads(id).F_W.x();
+		}
+		std::printf("%s: projected slip %.4g (1 pass), %.4g (3 passes); drag %.4g, %.4g\n", sheet ? "plate" : "circle",
+		            slip[0], slip[1], drag[0], drag[1]);
+		EXPECT_LT(slip[1], 0.5 * slip[0]) << (sheet ? "plate" : "circle");  // measured 0.23 and 0.41
+		EXPECT_NEAR(drag[1], drag[0], 0.05 * std::fabs(drag[0])) << (sheet ? "plate" : "circle");  // 1.3 %, 0.8 %
+	}
+	SolverDef def = tunnel2d(96, 64, 12.0, 8.0, -3.0, 1.0, 0.01);
+	def.forcing_passes = 0;
+	try
+	{
+		Solver s(def);
+		ADD_FAILURE() << "forcing_passes = 0 was accepted";
+	}
+	catch (const InputError& e)
+	{
+		EXPECT_NE(std::string(e.what()).find("forcing_passes = 0 is out of range: must be in [1, 5]"), std::string::npos)
+		    << e.what();
+	}
 }
 
 // Galilean check in the body-following frame (issue 3, acceptance 7): a body at rest in a wind U

@@ -100,6 +100,8 @@ struct StageInfo
 	double t_end = 0.0;     // time the stage advances to (s); BCs of u* are taken at t_end
 	double alpha_dt = 0.0;  // effective stage step alpha_k dt = (gamma_k + rho_k) dt (s); the
 	                        // projection is u = u* - alpha_dt grad(phi)
+	int pass = 0;           // forcing-projection pass of the stage, 0 .. passes - 1
+	int passes = 1;         // SolverDef::forcing_passes (1 for the eddy-viscosity hook)
 };
 
 // Hook for the subgrid model: called at the start of every RK stage (ghost cells of u, v, w valid
@@ -111,6 +113,7 @@ using EddyViscosityFn = std::function<void(const Solver& solver, const StageInfo
 // its boundary conditions (ghost cells) are applied at t_end, BEFORE the pressure projection. It
 // may modify u, v, w (which hold u*) in place, e.g. by multidirect forcing iterations; afterwards
 // the solver re-applies the boundary conditions, corrects the outflow mass flux and projects.
+// With SolverDef::forcing_passes > 1 it is called again on the projected field (StageInfo::pass).
 using ForcingFn = std::function<void(Solver& solver, const StageInfo& stage)>;
 
 // Called after every completed step (state at the new time, ghost cells valid).
@@ -148,6 +151,12 @@ struct SolverDef
 	FrameMotion frame{};   // initial (constant-acceleration) frame motion; see setFrameMotion
 	Vec3 frame_position_W{0.0, 0.0, 0.0};  // world position of the frame origin at t = 0 (m)
 	bool body_force = false;  // allocate body-force fields fx, fy, fz (m/s^2, face-centred)
+	// forcing-projection passes per RK stage, 1..5 (only with a forcing hook): a pass calls the
+	// forcing hook (e.g. the immersed boundaries) and then projects; more than one re-imposes the
+	// forcing on the projected field, a fixed-point iteration towards a field that is both
+	// divergence-free and no-slip at the markers (which Taira & Colonius 2007 solve exactly). Each
+	// extra pass costs one Poisson solve and one forcing per stage.
+	int forcing_passes = 1;
 	double blowup_velocity = 0.0;  // |u| above this (m/s) stops the run; 0 = automatic
 	                               // (1000 * max(1 m/s, boundary speeds, initial max |u|))
 	int threads = 0;       // OpenMP threads for the solver and FFTW; 0 = omp_get_max_threads()
