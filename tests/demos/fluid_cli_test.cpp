@@ -51,6 +51,13 @@ std::vector<double> jsonArray(const std::string& json, const std::string& key)
 	return out;
 }
 
+// a followed by b (command lines: the common options, then a run's own)
+std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b)
+{
+	a.insert(a.end(), b.begin(), b.end());
+	return a;
+}
+
 }  // namespace
 
 TEST(FluidCli, TaylorGreen2dSummary)
@@ -240,12 +247,7 @@ TEST(FluidCli, ForcedRotationRestartIsBitForBit)
 	TempDir dir("wb_fluid_fr_restart");
 	const std::vector<std::string> args = {"forced-rotation", "--dim", "2", "--n", "6", "--omega-star", "2.5", "--cycles",
 		"3", "--transient", "0.5", "--upstream", "3", "--length", "10", "--height", "6", "--threads", "1"};
-	auto with = [&](std::vector<std::string> extra)
-	{
-		std::vector<std::string> a = args;
-		a.insert(a.end(), extra.begin(), extra.end());
-		return a;
-	};
+	auto with = [&](const std::vector<std::string>& extra) { return concat(args, extra); };
 	auto r = runTool("wb_fluid", with({"--checkpoint-every", "200", "--out", dir.file("a")}), dir);
 	ASSERT_EQ(r.exitCode, 0) << r.err;
 	const std::string jsA = readText(dir.file("a/summary.json"));
@@ -279,12 +281,7 @@ TEST(FluidCli, FreeRotationRestartIsBitForBit)
 	TempDir dir("wb_fluid_free_restart");
 	const std::vector<std::string> args = {"free-rotation", "--dim", "2", "--n", "6", "--omega-star", "0.9", "--inertia",
 		"1", "--t-end", "12", "--t-avg", "6", "--upstream", "3", "--length", "10", "--height", "6", "--threads", "1"};
-	auto with = [&](std::vector<std::string> extra)
-	{
-		std::vector<std::string> a = args;
-		a.insert(a.end(), extra.begin(), extra.end());
-		return a;
-	};
+	auto with = [&](const std::vector<std::string>& extra) { return concat(args, extra); };
 	auto r = runTool("wb_fluid", with({"--checkpoint-every", "150", "--out", dir.file("a")}), dir);
 	ASSERT_EQ(r.exitCode, 0) << r.err;
 	const std::string jsA = readText(dir.file("a/summary.json"));
@@ -296,9 +293,8 @@ TEST(FluidCli, FreeRotationRestartIsBitForBit)
 	for (const char* key : {"steps", "omega_star_mean", "omega_star_std", "omega_star_min", "omega_star_max",
 	                        "omega_star_end", "rotations_averaged", "cd_mean", "cl_mean", "cm_mean", "slip_after_forcing_max"})
 		EXPECT_EQ(jsonNumber(jsA, key), jsonNumber(jsB, key)) << key;
-	std::vector<std::string> other = args;
+	std::vector<std::string> other = with({"--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("c")});
 	other[8] = "1.5";  // --inertia
-	other.insert(other.end(), {"--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("c")});
 	r = runTool("wb_fluid", other, dir);
 	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("was written with --inertia 1, this run has 1.5"), std::string::npos) << r.err;
