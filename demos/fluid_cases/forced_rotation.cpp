@@ -5,7 +5,7 @@
 //   wb_fluid forced-rotation [--omega-star 0.75] [--dim 2|3] [--n 24] [--re 1e5]
 //                            [--thickness 0.0254] [--cycles 2] [--transient 1]
 //                            [--les vreman|wale|none] [--advection central|quick] [--retraction 0]
-//                            [--kernel roma|peskin|hat] [--iterations 3]
+//                            [--kernel roma|peskin|hat] [--iterations 3] [--forcing-passes 1]
 //                            [--upstream 6|4] [--length 20|12] [--height 12|8] [--width 6]
 //                            [--sweep 1 [--omega-list 0.1,0.25,...]] [--fft measure|estimate]
 //                            [--phase-bins 12] [--checkpoint-every K] [--restart FILE] --out DIR
