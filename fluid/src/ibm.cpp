@@ -320,7 +320,6 @@ void ImmersedBoundary::beginStep(double t, double dt)
 	m_stepTime = t;
 	m_stepDt = dt;
 	m_inStep = true;
-	m_stagesThisStep = 0;
 	for (auto& kv : m_bodies)
 	{
 		kv.second.impulse_W.setZero();
@@ -333,7 +332,6 @@ void ImmersedBoundary::force(const std::array<ComponentView, 3>& comps, double t
 {
 	if (!m_inStep)
 		detail::inputError("ImmersedBoundary::force called outside beginStep()/endStep()");
-	++m_stagesThisStep;
 	// 1/(h_x h_y h_z): the delta's normalisation in the spreading
 	const double invCell = m_dim == 2 ? 1.0 / (m_h.x() * m_h.y()) : 1.0 / m_h.prod();
 	for (auto& kv : m_bodies)

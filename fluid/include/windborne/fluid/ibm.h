@@ -183,7 +183,6 @@ private:
 	int m_nextId = 0;
 	double m_stepTime = 0.0, m_stepDt = 0.0;
 	bool m_inStep = false;
-	int m_stagesThisStep = 0;
 };
 
 // Views of the solver's u, v, w fields (u*, v*, w* inside the forcing hook) for the forcing:
