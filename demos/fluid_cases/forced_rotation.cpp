@@ -66,47 +66,15 @@ struct RotationResult
 	std::vector<double> alphaDeg, cdPhase, clPhase, cmPhase;
 };
 
-// Means of c over the whole rotations [tA + k P, tA + (k + 1) P] of [tA, tB]: step i covers
-// (t[i-1], t[i]] (t[-1] = 0) with its mean load c[i], split between rotations where it straddles one.
-std::vector<double> perRotationMeans(const std::vector<double>& t, const std::vector<double>& c, double tA,
-                                     double tB, double period)
+// Time-weighted sums of a per-step load over equal bins of time: bin k is [t0 + k dT, t0 + (k + 1) dT)
+// [s], folded onto slot k mod n. Step i covers (t[i-1], t[i]] (t[-1] = 0) with its mean load c[i];
+// only its part inside the window [tA, tB] counts (tA >= t0), split exactly between the bins it
+// crosses. Fills sum[slot] (load x s) and w[slot] (s), each of size n.
+void binnedSums(const std::vector<double>& t, const std::vector<double>& c, double tA, double tB, double t0,
+                double dT, int n, std::vector<double>& sum, std::vector<double>& w)
 {
-	const int n = int(std::lround((tB - tA) / period));
-	std::vector<double> sum(std::max(n, 0), 0.0), w(std::max(n, 0), 0.0);
-	double prev = 0.0;
-	for (std::size_t i = 0; i < t.size(); ++i)
-	{
-		// the rotations this step can touch: those containing prev and t[i] and any in between
-		const int k0 = std::max(0, int(std::floor((prev - tA) / period)));
-		const int k1 = std::min(n - 1, int(std::floor((t[i] - tA) / period)));
-		for (int k = k0; k <= k1; ++k)
-		{
-			const double a = std::max(prev, tA + k * period), b = std::min(t[i], tA + (k + 1) * period);
-			if (b > a)
-			{
-				sum[k] += c[i] * (b - a);
-				w[k] += b - a;
-			}
-		}
-		prev = t[i];
-	}
-	std::vector<double> out;
-	for (int k = 0; k < n; ++k)
-		if (w[k] > 0.5 * period)  // only rotations that were run (--steps may stop early)
-			out.push_back(sum[k] / w[k]);
-	return out;
-}
-
-// Phase means: the means of c over nBins equal bins of the angle of attack alpha = omega t mod pi
-// in [0, pi) [rad] (the plate looks the same after a half turn), over the window [tA, tB] [s]. Step
-// i covers (t[i-1], t[i]] (t[-1] = 0) with its mean load c[i], split exactly between the bins it
-// crosses, so for a window of whole half turns every bin has the same weight and the mean of the
-// bins is the window mean. NaN for a bin the window does not reach.
-std::vector<double> phaseMeans(const std::vector<double>& t, const std::vector<double>& c, double tA, double tB,
-                               double omega, int nBins)
-{
-	const double binT = kPi / omega / nBins;  // time to turn through one bin [s]
-	std::vector<double> sum(nBins, 0.0), w(nBins, 0.0);
+	sum.assign(n, 0.0);
+	w.assign(n, 0.0);
 	double prev = 0.0;
 	for (std::size_t i = 0; i < t.size(); ++i)
 	{
@@ -114,17 +82,45 @@ std::vector<double> phaseMeans(const std::vector<double>& t, const std::vector<d
 		prev = t[i];
 		if (!(b > a))
 			continue;
-		const long k0 = long(std::floor(a / binT)), k1 = long(std::floor(b / binT));
+		const long k0 = long(std::floor((a - t0) / dT)), k1 = long(std::floor((b - t0) / dT));
 		for (long k = k0; k <= k1; ++k)
 		{
-			const double lo = std::max(a, double(k) * binT), hi = std::min(b, double(k + 1) * binT);
+			const double lo = std::max(a, t0 + double(k) * dT), hi = std::min(b, t0 + double(k + 1) * dT);
 			if (hi > lo)
 			{
-				sum[k % nBins] += c[i] * (hi - lo);
-				w[k % nBins] += hi - lo;
+				sum[k % n] += c[i] * (hi - lo);
+				w[k % n] += hi - lo;
 			}
 		}
 	}
+}
+
+// Means of c over the rotations [tA + k P, tA + (k + 1) P], k < round((tB - tA) / P), of the window
+// [tA, tB]; a rotation with less than half a period of data is left out (--steps may stop early)
+std::vector<double> perRotationMeans(const std::vector<double>& t, const std::vector<double>& c, double tA,
+                                     double tB, double period)
+{
+	const int n = int(std::lround((tB - tA) / period));
+	std::vector<double> out;
+	if (n < 1)
+		return out;
+	std::vector<double> sum, w;
+	binnedSums(t, c, tA, std::min(tB, tA + n * period), tA, period, n, sum, w);
+	for (int k = 0; k < n; ++k)
+		if (w[k] > 0.5 * period)
+			out.push_back(sum[k] / w[k]);
+	return out;
+}
+
+// Phase means: the means of c over nBins equal bins of the angle of attack alpha = omega t mod pi
+// in [0, pi) [rad] (the plate looks the same after a half turn), over the window [tA, tB] [s]. For
+// a window of whole half turns every bin has the same weight, so the mean of the bins is the
+// window mean. NaN for a bin the window does not reach.
+std::vector<double> phaseMeans(const std::vector<double>& t, const std::vector<double>& c, double tA, double tB,
+                               double omega, int nBins)
+{
+	std::vector<double> sum, w;
+	binnedSums(t, c, tA, tB, 0.0, kPi / omega / nBins, nBins, sum, w);
 	std::vector<double> out(nBins);
 	for (int k = 0; k < nBins; ++k)
 		out[k] = w[k] > 0.0 ? sum[k] / w[k] : std::nan("");
