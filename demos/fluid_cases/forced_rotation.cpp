@@ -34,7 +34,6 @@
 #include <array>
 #include <cstdio>
 #include <cstring>
-#include <functional>
 #include <memory>
 #include <sstream>
 
@@ -251,53 +250,65 @@ CheckpointOptions checkpointOptions(const wb::fluid_cases::FluidCaseOptions& opt
 // A case loop's own part of a checkpoint, stored by a CheckpointHook beside the solver's fields so
 // that a restarted run ends bit for bit as the run that was never stopped (same options and
 // --threads). It holds the settings a restart must share (compared exactly; a mismatch is an
-// InputError naming the option), the loop's running scalars and its per-step series (equal
-// lengths), all as doubles: [settings, scalars, series length, settings..., scalars..., series...].
+// InputError naming the option), the loop's step count, running scalars and clock, and its per-step
+// series (equal lengths), all as doubles: [settings, scalars, series length, settings..., steps,
+// scalars..., wall s, CPU s, series...]. The pointers are the loop's own variables.
 struct CaseState
 {
 	std::string name;                                       // the hook's name, e.g. "free-rotation"
 	std::vector<std::pair<std::string, double>> settings;  // (how the option reads, value)
-	std::function<std::vector<double>()> getScalars;
-	std::function<void(const std::vector<double>&)> setScalars;
+	long* steps = nullptr;
+	std::vector<double*> scalars;  // running sums, extremes, the state of the solid
+	wb::fluid_cases::StepClock* clock = nullptr;
 	std::vector<std::vector<double>*> series;
 
 	// registers the hook and, when restart names a file, loads it
-	void attach(Solver& solver, const std::string& restart)
+	void attach(Solver& solver, const std::string& restart) const
 	{
 		CheckpointHook hook;
 		hook.name = name;
 		// copies: the hook may outlive this object
-		hook.save = [settings = settings, getScalars = getScalars, series = series]()
+		hook.save = [st = *this]()
 		{
-			const std::vector<double> sc = getScalars();
-			const std::size_t len = series.empty() ? 0 : series[0]->size();
-			std::vector<double> d = {double(settings.size()), double(sc.size()), double(len)};
-			for (const auto& kv : settings)
+			const std::size_t len = st.series.empty() ? 0 : st.series[0]->size();
+			std::vector<double> d = {double(st.settings.size()), double(st.scalars.size() + 3), double(len)};
+			for (const auto& kv : st.settings)
 				d.push_back(kv.second);
-			d.insert(d.end(), sc.begin(), sc.end());
-			for (const std::vector<double>* v : series)
+			d.push_back(double(*st.steps));
+			for (const double* v : st.scalars)
+				d.push_back(*v);
+			d.push_back(st.clock->wall());
+			d.push_back(st.clock->cpu());
+			for (const std::vector<double>* v : st.series)
 				d.insert(d.end(), v->begin(), v->end());
 			return std::string(reinterpret_cast<const char*>(d.data()), d.size() * sizeof(double));
 		};
-		hook.load = [name = name, settings = settings, getScalars = getScalars, setScalars = setScalars,
-		             series = series, restart](const std::string& bytes)
+		hook.load = [st = *this, restart](const std::string& bytes)
 		{
 			std::vector<double> d(bytes.size() / sizeof(double));
 			std::memcpy(d.data(), bytes.data(), d.size() * sizeof(double));
-			const std::size_t nScalars = getScalars().size();
-			const bool fits = d.size() >= 3 && d[0] == double(settings.size()) && d[1] == double(nScalars) &&
-			                  d[2] >= 0.0 && d.size() == 3 + settings.size() + nScalars + series.size() * std::size_t(d[2]);
+			const std::size_t nSet = st.settings.size(), nScalars = st.scalars.size() + 3;
+			const bool fits = d.size() >= 3 && d[0] == double(nSet) && d[1] == double(nScalars) && d[2] >= 0.0 &&
+			                  d.size() == 3 + nSet + nScalars + st.series.size() * std::size_t(d[2]);
 			if (!fits || bytes.size() % sizeof(double) != 0)
-				throw InputError("--restart " + restart + ": its " + name + " record does not fit this case (damaged, or written by another version of wb_fluid)");
-			for (std::size_t k = 0; k < settings.size(); ++k)
-				if (d[3 + k] != settings[k].second)
-					throw InputError("--restart " + restart + " was written with " + settings[k].first + ic::shown(d[3 + k]) +
-					                 ", this run has " + ic::shown(settings[k].second) +
+				throw InputError("--restart " + restart + ": its " + st.name + " record does not fit this case (damaged, or written by another version of wb_fluid)");
+			for (std::size_t k = 0; k < nSet; ++k)
+				if (d[3 + k] != st.settings[k].second)
+					throw InputError("--restart " + restart + " was written with " + st.settings[k].first +
+					                 ic::shown(d[3 + k]) + ", this run has " + ic::shown(st.settings[k].second) +
 					                 ": restart with the options of the first run");
-			const std::size_t s0 = 3 + settings.size(), v0 = s0 + nScalars, len = std::size_t(d[2]);
-			setScalars(std::vector<double>(d.begin() + s0, d.begin() + v0));
-			for (std::size_t k = 0; k < series.size(); ++k)
-				series[k]->assign(d.begin() + v0 + k * len, d.begin() + v0 + (k + 1) * len);
+			std::size_t at = 3 + nSet;
+			*st.steps = long(d[at++]);
+			for (double* v : st.scalars)
+				*v = d[at++];
+			st.clock->addSeconds(d[at], d[at + 1]);
+			at += 2;
+			const std::size_t len = std::size_t(d[2]);
+			for (std::vector<double>* v : st.series)
+			{
+				v->assign(d.begin() + at, d.begin() + at + len);
+				at += len;
+			}
 		};
 		solver.addCheckpointHook(hook);
 		if (!restart.empty())
@@ -332,22 +343,9 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	state.settings = {{"--omega-star ", omegaStar},
 	                  {"the averaging window starting (--transient) at t = ", tA},
 	                  {"the averaging window ending (--cycles) at t = ", tB}};
-	state.getScalars = [&]() -> std::vector<double>
-	{
-		return {double(r.steps), sw, s[0], s[1], s[2], s[3], s[4], s[5], r.slipMax, r.slipProjMax, slipProjSum,
-		        r.clock.wall(), r.clock.cpu()};
-	};
-	state.setScalars = [&](const std::vector<double>& d)
-	{
-		r.steps = long(d[0]);
-		sw = d[1];
-		for (int k = 0; k < 6; ++k)
-			s[k] = d[2 + k];
-		r.slipMax = d[8];
-		r.slipProjMax = d[9];
-		slipProjSum = d[10];
-		r.clock.addSeconds(d[11], d[12]);
-	};
+	state.steps = &r.steps;
+	state.scalars = {&sw, &s[0], &s[1], &s[2], &s[3], &s[4], &s[5], &r.slipMax, &r.slipProjMax, &slipProjSum};
+	state.clock = &r.clock;
 	state.series = {&r.t, &r.cd, &r.cl, &r.cm};
 	state.attach(solver, ck.restart);
 
@@ -578,24 +576,9 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	                  {"--inertia ", inertiaStar},
 	                  {"--t-end ", tEnd},
 	                  {"--t-avg ", tAvg}};
-	state.getScalars = [&]() -> std::vector<double>
-	{ return {double(steps), omega, angle, angleA, sw, sW, sW2, s[0], s[1], s[2], wMin, wMax, slipMax, clock.wall(), clock.cpu()}; };
-	state.setScalars = [&](const std::vector<double>& d)
-	{
-		steps = long(d[0]);
-		omega = d[1];
-		angle = d[2];
-		angleA = d[3];
-		sw = d[4];
-		sW = d[5];
-		sW2 = d[6];
-		for (int k = 0; k < 3; ++k)
-			s[k] = d[7 + k];
-		wMin = d[10];
-		wMax = d[11];
-		slipMax = d[12];
-		clock.addSeconds(d[13], d[14]);
-	};
+	state.steps = &steps;
+	state.scalars = {&omega, &angle, &angleA, &sw, &sW, &sW2, &s[0], &s[1], &s[2], &wMin, &wMax, &slipMax};
+	state.clock = &clock;
 	state.series = {&ts, &ws, &cds, &cls, &cms};
 	state.attach(solver, ck.restart);
 	while (opts.steps >= 0 ? steps < opts.steps : solver.time() < tB - 1e-12)
