@@ -206,18 +206,6 @@ TEST(IbmSolver, ForcingPassesReduceTheProjectedSlip)
 		EXPECT_LT(slip[1], 0.5 * slip[0]) << (sheet ? "plate" : "circle");  // measured 0.23 and 0.41
 		EXPECT_NEAR(drag[1], drag[0], 0.05 * std::fabs(drag[0])) << (sheet ? "plate" : "circle");  // 1.3 %, 0.8 %
 	}
-	SolverDef def = tunnel2d(96, 64, 12.0, 8.0, -3.0, 1.0, 0.01);
-	def.forcing_passes = 0;
-	try
-	{
-		Solver s(def);
-		ADD_FAILURE() << "forcing_passes = 0 was accepted";
-	}
-	catch (const InputError& e)
-	{
-		EXPECT_NE(std::string(e.what()).find("forcing_passes = 0 is out of range: must be in [1, 5]"), std::string::npos)
-		    << e.what();
-	}
 }
 
 // Galilean check in the body-following frame (issue 3, acceptance 7): a body at rest in a wind U

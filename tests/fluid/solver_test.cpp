@@ -475,6 +475,11 @@ TEST(Input, BadGridsAndParametersAreClearErrors)
 	e.nu = -1.0;
 	expectError(e, "nu = -1 m^2/s is out of range");
 	e = d;
+	e.forcing_passes = 0;
+	expectError(e, "forcing_passes = 0 is out of range: must be in [1, 5]");
+	e.forcing_passes = 6;
+	expectError(e, "forcing_passes = 6 is out of range: must be in [1, 5]");
+	e = d;
 	e.checkpoint_every = 10;
 	expectError(e, "checkpoint_path is empty");
 	e = d;
