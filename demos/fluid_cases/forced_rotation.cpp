@@ -322,6 +322,8 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 		throw InputError("--omega-star = " + ic::shown(omegaStar) + " is out of range: must be in (0, 10]");
 	const double cycles = ic::positiveOption(opts, "cycles", 2.0);
 	const double transient = opts.extraDouble("transient", 1.0);
+	if (!(std::isfinite(transient) && transient >= 0.0))
+		throw InputError("--transient = " + ic::shown(transient) + " is out of range: must be >= 0 (rotations)");
 	const int phaseBins = opts.extraInt("phase-bins", 12);
 	if (phaseBins < 2 || phaseBins > 360)
 		throw InputError("--phase-bins = " + std::to_string(phaseBins) + " is out of range: must be in [2, 360]");

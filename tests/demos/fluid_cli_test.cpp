@@ -181,6 +181,10 @@ TEST(FluidCli, ForcedRotationPerRotationMoments)
 	const auto bad = runTool("wb_fluid", {"forced-rotation", "--dim", "2", "--n", "6", "--phase-bins", "1", "--out", dir.file("bad")}, dir);
 	EXPECT_EQ(bad.exitCode, 2);
 	EXPECT_NE(bad.err.find("--phase-bins = 1 is out of range: must be in [2, 360]"), std::string::npos) << bad.err;
+	// a negative transient used to reach the solver as a negative step
+	const auto neg = runTool("wb_fluid", {"forced-rotation", "--dim", "2", "--n", "6", "--transient", "-1", "--out", dir.file("neg")}, dir);
+	EXPECT_EQ(neg.exitCode, 2);
+	EXPECT_NE(neg.err.find("--transient = -1 is out of range: must be >= 0 (rotations)"), std::string::npos) << neg.err;
 }
 
 // free rotation about the span axis (fluid-benchmarks.md C.6), 2D L/12 in a 10 L x 6 L box where
