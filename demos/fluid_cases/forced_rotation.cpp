@@ -6,12 +6,15 @@
 //                            [--thickness 0.0254] [--cycles 2] [--transient 1]
 //                            [--les vreman|wale|none] [--advection central|quick] [--retraction 0]
 //                            [--kernel roma|peskin|hat] [--iterations 3] [--forcing-passes 1]
-//                            [--upstream 6|4] [--length 20|12] [--height 12|8] [--width 6]
+//                            [--upstream 6|4] [--length 20|12] [--height 12|8] [--width 6] [--span 1]
 //                            [--sweep 1 [--omega-list 0.1,0.25,...]] [--fft measure|estimate]
 //                            [--phase-bins 12] [--checkpoint-every K] [--restart FILE] --out DIR
 //
-// L = 1 m chord (and span W = L in 3D), U = 1 m/s, omega = omega* U / L > 0 (counter-clockwise
-// about +Z). Coefficients as qs-models.md section 2 with the wind w = +X: C_D = F_x / (q A),
+// L = 1 m chord, U = 1 m/s, omega = omega* U / L > 0 (counter-clockwise about +Z). In 3D the span
+// is W = --span L (default 1: the square plate; at most --width). --span equal to --width makes
+// the plate span the whole box with periodic Z faces: the infinite strip, the 3D version of the
+// 2D case, with no tips (markers evenly spaced across the period, the span edges not retracted).
+// Coefficients as qs-models.md section 2 with the wind w = +X: C_D = F_x / (q A),
 // C_L = F_y / (q A) (lift along Z x w = +Y), C_M = M_z / (q A L), q = rho U^2 / 2, A = L W
 // (2D: A = L per unit depth). Means and rms (sqrt of the mean square, which includes the mean,
 // as qs-models.md section 4) are time averages over whole rotations after the transient ones;
@@ -57,6 +60,8 @@ struct RotationResult
 	// window: its maximum and its time mean (the no-slip the projection leaves)
 	double slipProjMax = 0.0, slipProjMean = 0.0;
 	int passes = 1;  // SolverDef::forcing_passes of the run
+	double span = 1.0;  // W / L of the plate (1 in 2D)
+	bool spanPeriodic = false;  // the plate spans the periodic Z period (3D, no tips)
 	std::vector<double> t, cd, cl, cm;
 	// mean C_M of each measured rotation, and the standard error of their mean (NaN below two)
 	std::vector<double> cmPerRotation;
@@ -166,6 +171,8 @@ struct PlateRig
 	double L = 1.0, U = 1.0;
 	double q = 0.0;  // dynamic pressure rho U^2 / 2 [Pa]
 	double A = 0.0;  // reference area L W [m^2; m per unit depth in 2D]
+	double span = 1.0;  // W / L (3D; 1 in 2D)
+	bool spanPeriodic = false;  // 3D: the plate spans the periodic Z period (no tips)
 	std::unique_ptr<Solver> solver;
 	std::unique_ptr<ImmersedBoundary> ibm;
 	int id = -1;
@@ -209,6 +216,21 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	}
 	def.grid.origin_F = {-up * L, -half * L, dim == 3 ? -halfZ * L : 0.0};
 	ic::tunnelBoundaries(def, U);
+	if (dim == 2 && opts.has("span"))
+		throw InputError("--span applies to --dim 3 only (the 2D plate is the infinite strip)");
+	if (dim == 3)
+	{
+		rig->span = ic::positiveOption(opts, "span", 1.0);
+		if (rig->span > 2.0 * halfZ * (1.0 + 1e-12))
+			throw InputError("--span = " + ic::shown(rig->span) + " is out of range: must be <= --width = " +
+			                 ic::shown(2.0 * halfZ) + " (chords)");
+		rig->spanPeriodic = rig->span >= 2.0 * halfZ * (1.0 - 1e-12);
+		if (rig->spanPeriodic)
+		{
+			def.bc[4].type = BcType::Periodic;
+			def.bc[5].type = BcType::Periodic;
+		}
+	}
 	ic::lesTunnelSettings(def, opts, U, L, re);
 	rig->solver = std::make_unique<Solver>(def);
 	ic::attachLesFromOptions(*rig->solver, opts);
@@ -219,13 +241,16 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	BodyDef body;
 	body.name = "plate";
 	body.shape.kind = ShapeKind::Plate;
-	body.shape.size = Eigen::Vector3d(L, thickness, L);
 	// edge retraction in cells (docs/models/ibm.md section 2); 0 in the recorded sweep
 	body.shape.retraction = opts.extraDouble("retraction", 0.0) * L / n;
+	// a span-periodic sheet is the period plus both retractions, so that its markers (cell-centred
+	// subdivisions of the retracted span) are evenly spaced across the periodic Z faces
+	const double W = rig->span * L + (rig->spanPeriodic ? 2.0 * body.shape.retraction : 0.0);
+	body.shape.size = Eigen::Vector3d(L, thickness, W);
 	body.state.w_WB = Eigen::Vector3d(0.0, 0.0, omegaStar * U / L);
 	rig->id = rig->ibm->addBody(body);
 	attachToSolver(*rig->solver, *rig->ibm);
-	rig->A = dim == 2 ? L : L * L;
+	rig->A = dim == 2 ? L : L * rig->span * L;
 	rig->q = 0.5 * def.rho * U * U;
 	return rig;
 }
@@ -343,6 +368,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	CaseState state;
 	state.name = "forced-rotation";
 	state.settings = {{"--omega-star ", omegaStar},
+	                  {"--span ", rig->span},
 	                  {"the averaging window starting (--transient) at t = ", tA},
 	                  {"the averaging window ending (--cycles) at t = ", tB}};
 	state.steps = &r.steps;
@@ -381,6 +407,8 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	}
 	r.cells = solver.grid().cells();
 	r.passes = solver.def().forcing_passes;
+	r.span = rig->span;
+	r.spanPeriodic = rig->spanPeriodic;
 	r.cycles = sw / period;
 	if (sw > 0.0)
 	{
@@ -471,6 +499,8 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		result.set("slip_after_projection_max", r.slipProjMax);
 		result.set("slip_after_projection_mean", r.slipProjMean);
 		result.set("forcing_passes", double(r.passes));
+		result.set("span", r.span);
+		result.set("span_periodic", r.spanPeriodic ? 1.0 : 0.0);
 		return;
 	}
 	const std::vector<double> list =
@@ -480,6 +510,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	double cellSteps = 0.0;
 	long steps = 0;
 	std::size_t cells = 0;
+	double span = 1.0, spanPeriodic = 0.0;
 	std::vector<double> ws, cds, cls, cms, cdr, clr, cmr;
 	for (double w : list)
 	{
@@ -499,6 +530,8 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		clock.add(r.clock);
 		steps += r.steps;
 		cells = r.cells;
+		span = r.span;
+		spanPeriodic = r.spanPeriodic ? 1.0 : 0.0;
 		cellSteps += double(r.cells) * double(r.steps);
 	}
 	writeCsv(opts.path("coefficients.csv"), {"omega_star", "CD_mean", "CL_mean", "CM_mean", "CD_rms", "CL_rms", "CM_rms"},
@@ -523,6 +556,8 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	// the driver's ns_per_cell_step uses cells * steps of the last run; this is the sweep's own
 	result.set("sweep_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * clock.wall() / cellSteps : std::nan(""));
 	result.set("cm_zero_omega_star", zero);
+	result.set("span", span);
+	result.set("span_periodic", spanPeriodic);
 	std::string arr = "[";
 	const auto num = wb::fluid_cases::FluidCaseResult::formatNumber;
 	for (std::size_t k = 0; k < ws.size(); ++k)
@@ -562,7 +597,7 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	ImmersedBoundary& ibm = *rig->ibm;
 	const double L = rig->L, U = rig->U;
 	const double rho = solver.def().rho;
-	const double inertia = inertiaStar * rho * L * L * L * (rig->dim == 3 ? L * L : L);
+	const double inertia = inertiaStar * rho * L * L * L * (rig->dim == 3 ? L * rig->span * L : L);
 	const double tA = (tEnd - tAvg) * L / U, tB = tEnd * L / U;
 
 	wb::fluid_cases::StepClock clock;
@@ -575,6 +610,7 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	CaseState state;
 	state.name = "free-rotation";
 	state.settings = {{"--omega-star ", omega0},
+	                  {"--span ", rig->span},
 	                  {"--inertia ", inertiaStar},
 	                  {"--t-end ", tEnd},
 	                  {"--t-avg ", tAvg}};
@@ -631,6 +667,8 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	result.set("steps", double(steps));
 	clock.report(result, double(solver.grid().cells()), steps);
 	result.set("inertia_star", inertiaStar);
+	result.set("span", rig->span);
+	result.set("span_periodic", rig->spanPeriodic ? 1.0 : 0.0);
 	result.set("omega_star_start", omega0);
 	const double nan = std::nan("");
 	const double wMean = sw > 0.0 ? sW / sw : nan;

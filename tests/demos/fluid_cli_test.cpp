@@ -187,6 +187,54 @@ TEST(FluidCli, ForcedRotationPerRotationMoments)
 	EXPECT_NE(neg.err.find("--transient = -1 is out of range: must be >= 0 (rotations)"), std::string::npos) << neg.err;
 }
 
+// --span equal to --width: the plate spans the periodic Z period, the infinite strip. From a
+// spanwise-uniform start the flow stays uniform along Z (the markers are evenly spaced across the
+// period, so the spread force is uniform too), and the 3D loads per unit area are the 2D loads per
+// unit length, step by step, to round-off. A sheet whose span edges were retracted or whose
+// markers bunched at the period's ends would differ at the 1e-3 level.
+TEST(FluidCli, SpanPeriodicPlateIsTheTwoDimensionalStrip)
+{
+	TempDir dir("wb_fluid_strip");
+	const std::vector<std::string> common = {"forced-rotation", "--n", "8", "--upstream", "2", "--length", "5",
+		"--height", "4", "--omega-star", "0.8", "--retraction", "0.3", "--steps", "40", "--dt", "0.01",
+		"--threads", "1", "--fft", "estimate"};
+	const auto r2 = runTool("wb_fluid", concat(common, {"--dim", "2", "--out", dir.file("d2")}), dir);
+	ASSERT_EQ(r2.exitCode, 0) << r2.err;
+	const auto r3 = runTool("wb_fluid", concat(common, {"--dim", "3", "--width", "0.5", "--span", "0.5",
+		"--out", dir.file("d3")}), dir);
+	ASSERT_EQ(r3.exitCode, 0) << r3.err;
+	const std::string js = readText(dir.file("d3/summary.json"));
+	EXPECT_EQ(jsonNumber(js, "span"), 0.5);
+	EXPECT_EQ(jsonNumber(js, "span_periodic"), 1.0);
+	const auto f2 = readCsv(dir.file("d2/forces.csv")), f3 = readCsv(dir.file("d3/forces.csv"));
+	ASSERT_EQ(f2.rows.size(), 40u);
+	ASSERT_EQ(f3.rows.size(), 40u);
+	double largest = 0.0;
+	for (std::size_t k = 0; k < 40; ++k)
+		for (int j = 1; j < 4; ++j)
+		{
+			largest = std::max(largest, std::fabs(f2.rows[k][j]));
+			EXPECT_NEAR(f3.rows[k][j], f2.rows[k][j], 1e-9) << "step " << k + 1 << " column " << j;
+		}
+	EXPECT_GT(largest, 0.1);  // the loads compared are not all near zero
+	// a plate with tips (span below the period) is a different flow
+	const auto r3t = runTool("wb_fluid", concat(common, {"--dim", "3", "--width", "1", "--span", "0.5",
+		"--out", dir.file("tips")}), dir);
+	ASSERT_EQ(r3t.exitCode, 0) << r3t.err;
+	const auto ft = readCsv(dir.file("tips/forces.csv"));
+	ASSERT_EQ(ft.rows.size(), 40u);
+	EXPECT_GT(std::fabs(ft.rows[39][1] - f2.rows[39][1]), 1e-3);
+	const auto wide = runTool("wb_fluid", {"forced-rotation", "--dim", "3", "--width", "2", "--span", "3", "--out", dir.file("bad")}, dir);
+	EXPECT_EQ(wide.exitCode, 2);
+	EXPECT_NE(wide.err.find("--span = 3 is out of range: must be <= --width = 2 (chords)"), std::string::npos) << wide.err;
+	const auto zero = runTool("wb_fluid", {"forced-rotation", "--dim", "3", "--span", "0", "--out", dir.file("bad")}, dir);
+	EXPECT_EQ(zero.exitCode, 2);
+	EXPECT_NE(zero.err.find("--span = 0 is out of range: must be > 0"), std::string::npos) << zero.err;
+	const auto flat = runTool("wb_fluid", {"forced-rotation", "--dim", "2", "--span", "1", "--out", dir.file("bad")}, dir);
+	EXPECT_EQ(flat.exitCode, 2);
+	EXPECT_NE(flat.err.find("--span applies to --dim 3 only"), std::string::npos) << flat.err;
+}
+
 // free rotation about the span axis (fluid-benchmarks.md C.6), 2D L/12 in a 10 L x 6 L box where
 // the forced-rotation mean moment crosses zero at omega* = 0.66 (C_M +0.022 at 0.3, +0.007 at 0.6,
 // -0.010 at 0.75, -0.031 at 0.9; measured with wb_fluid forced-rotation --sweep 1 in the same
