@@ -7,6 +7,7 @@
 //                            [--les vreman|wale|none] [--advection central|quick] [--retraction 0]
 //                            [--kernel roma|peskin|hat] [--iterations 3] [--forcing-passes 1]
 //                            [--upstream 6|4] [--length 20|12] [--height 12|8] [--width 6] [--span 1]
+//                            [--ti 0] [--tl 0.5]
 //                            [--sweep 1 [--omega-list 0.1,0.25,...]] [--fft measure|estimate]
 //                            [--phase-bins 12] [--checkpoint-every K] [--restart FILE] --out DIR
 //
@@ -14,6 +15,9 @@
 // is W = --span L (default 1: the square plate; at most --width). --span equal to --width makes
 // the plate span the whole box with periodic Z faces: the infinite strip, the 3D version of the
 // 2D case, with no tips (markers evenly spaced across the period, the span edges not retracted).
+// The inflow is uniform unless --ti I > 0 adds synthetic turbulence of intensity I and integral
+// scale --tl L (as the plate case; the seed's inlet has I = 1 %). Without it a strip stays uniform
+// along Z to round-off, i.e. it computes the 2D flow.
 // Coefficients as qs-models.md section 2 with the wind w = +X: C_D = F_x / (q A),
 // C_L = F_y / (q A) (lift along Z x w = +Y), C_M = M_z / (q A L), q = rho U^2 / 2, A = L W
 // (2D: A = L per unit depth). Means and rms (sqrt of the mean square, which includes the mean,
@@ -62,6 +66,7 @@ struct RotationResult
 	int passes = 1;  // SolverDef::forcing_passes of the run
 	double span = 1.0;  // W / L of the plate (1 in 2D)
 	bool spanPeriodic = false;  // the plate spans the periodic Z period (3D, no tips)
+	double ti = 0.0;  // inflow turbulence intensity (-)
 	std::vector<double> t, cd, cl, cm;
 	// mean C_M of each measured rotation, and the standard error of their mean (NaN below two)
 	std::vector<double> cmPerRotation;
@@ -174,6 +179,9 @@ struct PlateRig
 	double span = 1.0;  // W / L (3D; 1 in 2D)
 	bool spanPeriodic = false;  // 3D: the plate spans the periodic Z period (no tips)
 	std::unique_ptr<Solver> solver;
+	std::shared_ptr<InflowTurbulence> turbulence;  // --ti > 0 only
+	double ti = 0.0;  // inflow turbulence intensity (-)
+	double tl = 0.0;  // its integral scale / L (0 without turbulence)
 	std::unique_ptr<ImmersedBoundary> ibm;
 	int id = -1;
 	// C_D, C_L, C_M of the last step's loads (qs-models.md section 2 with w = +X)
@@ -231,6 +239,10 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 			def.bc[5].type = BcType::Periodic;
 		}
 	}
+	// uniform inflow by default (every recorded run); --ti adds synthetic turbulence
+	rig->turbulence = ic::attachInflowTurbulence(def, opts, U, L, n, 0.0);
+	rig->ti = rig->turbulence ? rig->turbulence->def().intensity : 0.0;
+	rig->tl = rig->turbulence ? rig->turbulence->def().length_scale / L : 0.0;
 	ic::lesTunnelSettings(def, opts, U, L, re);
 	rig->solver = std::make_unique<Solver>(def);
 	ic::attachLesFromOptions(*rig->solver, opts);
@@ -282,6 +294,9 @@ struct CaseState
 {
 	std::string name;                                       // the hook's name, e.g. "free-rotation"
 	std::vector<std::pair<std::string, double>> settings;  // (how the option reads, value)
+	// the rig's inflow turbulence (null without): its hook is registered after this record's, so a
+	// restart with another --ti or --tl is refused by the option's name first
+	std::shared_ptr<const InflowTurbulence> turbulence;
 	long* steps = nullptr;
 	std::vector<double*> scalars;  // running sums, extremes, the state of the solid
 	wb::fluid_cases::StepClock* clock = nullptr;
@@ -336,6 +351,8 @@ struct CaseState
 			}
 		};
 		solver.addCheckpointHook(hook);
+		if (turbulence)
+			solver.addCheckpointHook(turbulence->checkpointHook());
 		if (!restart.empty())
 			solver.loadCheckpoint(restart);
 	}
@@ -369,9 +386,12 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	state.name = "forced-rotation";
 	state.settings = {{"--omega-star ", omegaStar},
 	                  {"--span ", rig->span},
+	                  {"--ti ", rig->ti},
+	                  {"--tl ", rig->tl},
 	                  {"the averaging window starting (--transient) at t = ", tA},
 	                  {"the averaging window ending (--cycles) at t = ", tB}};
 	state.steps = &r.steps;
+	state.turbulence = rig->turbulence;
 	state.scalars = {&sw, &s[0], &s[1], &s[2], &s[3], &s[4], &s[5], &r.slipMax, &r.slipProjMax, &slipProjSum};
 	state.clock = &r.clock;
 	state.series = {&r.t, &r.cd, &r.cl, &r.cm};
@@ -409,6 +429,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	r.passes = solver.def().forcing_passes;
 	r.span = rig->span;
 	r.spanPeriodic = rig->spanPeriodic;
+	r.ti = rig->ti;
 	r.cycles = sw / period;
 	if (sw > 0.0)
 	{
@@ -501,6 +522,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		result.set("forcing_passes", double(r.passes));
 		result.set("span", r.span);
 		result.set("span_periodic", r.spanPeriodic ? 1.0 : 0.0);
+		result.set("inflow_intensity", r.ti);
 		return;
 	}
 	const std::vector<double> list =
@@ -510,7 +532,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	double cellSteps = 0.0;
 	long steps = 0;
 	std::size_t cells = 0;
-	double span = 1.0, spanPeriodic = 0.0;
+	double span = 1.0, spanPeriodic = 0.0, ti = 0.0;
 	std::vector<double> ws, cds, cls, cms, cdr, clr, cmr;
 	for (double w : list)
 	{
@@ -532,6 +554,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		cells = r.cells;
 		span = r.span;
 		spanPeriodic = r.spanPeriodic ? 1.0 : 0.0;
+		ti = r.ti;
 		cellSteps += double(r.cells) * double(r.steps);
 	}
 	writeCsv(opts.path("coefficients.csv"), {"omega_star", "CD_mean", "CL_mean", "CM_mean", "CD_rms", "CL_rms", "CM_rms"},
@@ -558,6 +581,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	result.set("cm_zero_omega_star", zero);
 	result.set("span", span);
 	result.set("span_periodic", spanPeriodic);
+	result.set("inflow_intensity", ti);
 	std::string arr = "[";
 	const auto num = wb::fluid_cases::FluidCaseResult::formatNumber;
 	for (std::size_t k = 0; k < ws.size(); ++k)
@@ -611,10 +635,13 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	state.name = "free-rotation";
 	state.settings = {{"--omega-star ", omega0},
 	                  {"--span ", rig->span},
+	                  {"--ti ", rig->ti},
+	                  {"--tl ", rig->tl},
 	                  {"--inertia ", inertiaStar},
 	                  {"--t-end ", tEnd},
 	                  {"--t-avg ", tAvg}};
 	state.steps = &steps;
+	state.turbulence = rig->turbulence;
 	state.scalars = {&omega, &angle, &angleA, &sw, &sW, &sW2, &s[0], &s[1], &s[2], &wMin, &wMax, &slipMax};
 	state.clock = &clock;
 	state.series = {&ts, &ws, &cds, &cls, &cms};
@@ -669,6 +696,7 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	result.set("inertia_star", inertiaStar);
 	result.set("span", rig->span);
 	result.set("span_periodic", rig->spanPeriodic ? 1.0 : 0.0);
+	result.set("inflow_intensity", rig->ti);
 	result.set("omega_star_start", omega0);
 	const double nan = std::nan("");
 	const double wMean = sw > 0.0 ? sW / sw : nan;

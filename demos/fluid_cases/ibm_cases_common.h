@@ -9,6 +9,7 @@
 #include "step_clock.h"
 
 #include "windborne/fluid/ibm.h"
+#include "windborne/fluid/inflow_turbulence.h"
 #include "windborne/fluid/io.h"
 #include "windborne/fluid/les.h"
 #include "windborne/fluid/solver.h"
@@ -16,6 +17,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -165,6 +167,33 @@ inline double positiveOption(const FluidCaseOptions& opts, const std::string& ke
 	if (!(v > 0.0) || !std::isfinite(v))
 		throw wb::fluid::InputError("--" + key + " = " + shown(v) + " is out of range: must be > 0");
 	return v;
+}
+
+// --ti I and --tl S of the tunnel cases: synthetic inflow turbulence of intensity I (every
+// component, u'_rms / U) and longitudinal integral scale S L (f3's random-Fourier-mode generator,
+// docs/models/inflow_turbulence.md), modes down to 3 dx. The seed's inlet has I = 1 % at a 0.02 L
+// scale, below these grids; the default scale is 0.5 L. Returns null for I = 0 (uniform inflow).
+// The generator is a pure function of (x, t); a case that checkpoints adds its checkpointHook(),
+// which refuses a restart with another generator. The turbulence also breaks the symmetries the discretisation otherwise keeps
+// to round-off: the plate's mirror symmetry, and the span-periodic strip's uniformity along Z.
+inline std::shared_ptr<wb::fluid::InflowTurbulence> attachInflowTurbulence(wb::fluid::SolverDef& def,
+	const FluidCaseOptions& opts, double U, double L, int n, double defaultIntensity)
+{
+	const double ti = opts.extraDouble("ti", defaultIntensity);
+	if (!(ti >= 0.0 && ti <= 1.0))
+		throw wb::fluid::InputError("--ti = " + shown(ti) + " is out of range: must be in [0, 1]");
+	if (ti == 0.0)
+		return nullptr;
+	wb::fluid::InflowTurbulenceDef td;
+	td.mean_velocity_W = {U, 0.0, 0.0};
+	td.intensity = ti;
+	td.length_scale = positiveOption(opts, "tl", 0.5) * L;
+	td.min_wavelength = 3.0 * L / n;
+	td.base_modes = 32;
+	td.seed = 2012;
+	auto turbulence = std::make_shared<wb::fluid::InflowTurbulence>(td);
+	def.bc[0].inflow_plane = wb::fluid::InflowTurbulence::planeFunction(turbulence, def.grid.origin_F.x);
+	return turbulence;
 }
 
 }  // namespace wb::fluid_cases::ibm

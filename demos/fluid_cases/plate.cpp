@@ -56,22 +56,9 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	def.grid.origin_F = {-4.0 * L, -0.5 * height * L, dim == 3 ? -0.5 * width * L : 0.0};
 	ic::tunnelBoundaries(def, U);
 	// inflow turbulence (the seed: 1 % intensity); it also breaks the mirror symmetry of the set-up,
-	// which the discretisation otherwise keeps to round-off (a symmetric, non-shedding wake).
-	// The seed's 0.02 L integral scale is below the grid: default 0.5 L, modes down to 3 dx.
+	// which the discretisation otherwise keeps to round-off (a symmetric, non-shedding wake)
 	const double ti = opts.extraDouble("ti", 0.01);
-	std::shared_ptr<InflowTurbulence> turbulence;
-	if (ti > 0.0)
-	{
-		InflowTurbulenceDef td;
-		td.mean_velocity_W = {U, 0.0, 0.0};
-		td.intensity = ti;
-		td.length_scale = ic::positiveOption(opts, "tl", 0.5) * L;
-		td.min_wavelength = 3.0 * L / n;
-		td.base_modes = 32;
-		td.seed = 2012;
-		turbulence = std::make_shared<InflowTurbulence>(td);
-		def.bc[0].inflow_plane = InflowTurbulence::planeFunction(turbulence, def.grid.origin_F.x);
-	}
+	const auto turbulence = ic::attachInflowTurbulence(def, opts, U, L, n, 0.01);
 	const std::string adv = ic::lesTunnelSettings(def, opts, U, L, re);
 	Solver solver(def);
 	const LesDef les = ic::attachLesFromOptions(solver, opts);

@@ -235,6 +235,42 @@ TEST(FluidCli, SpanPeriodicPlateIsTheTwoDimensionalStrip)
 	EXPECT_NE(flat.err.find("--span applies to --dim 3 only"), std::string::npos) << flat.err;
 }
 
+// --ti: synthetic inflow turbulence in the rotation rig. It reaches the plate and breaks the
+// strip's uniformity along Z (the loads leave the 2D ones), it is a pure function of (x, t), so a
+// restart is still bit for bit, and a restart with another intensity is refused by name.
+TEST(FluidCli, ForcedRotationInflowTurbulence)
+{
+	TempDir dir("wb_fluid_fr_ti");
+	const std::vector<std::string> common = {"forced-rotation", "--n", "8", "--upstream", "2", "--length", "5",
+		"--height", "4", "--omega-star", "0.8", "--retraction", "0.3", "--steps", "60", "--dt", "0.01",
+		"--threads", "1", "--fft", "estimate"};
+	const auto r2 = runTool("wb_fluid", concat(common, {"--dim", "2", "--out", dir.file("d2")}), dir);
+	ASSERT_EQ(r2.exitCode, 0) << r2.err;
+	const std::vector<std::string> strip = concat(common, {"--dim", "3", "--width", "0.5", "--span", "0.5", "--ti", "0.05"});
+	auto r = runTool("wb_fluid", concat(strip, {"--checkpoint-every", "40", "--out", dir.file("a")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_EQ(jsonNumber(readText(dir.file("a/summary.json")), "inflow_intensity"), 0.05);
+	const auto f2 = readCsv(dir.file("d2/forces.csv")), fa = readCsv(dir.file("a/forces.csv"));
+	ASSERT_EQ(fa.rows.size(), 60u);
+	ASSERT_EQ(f2.rows.size(), 60u);
+	// the gusts are 5 % of U: the drag moves by far more than round-off, and by less than the gusts
+	const double dCd = std::fabs(fa.rows[59][1] - f2.rows[59][1]);
+	EXPECT_GT(dCd, 1e-4);
+	EXPECT_LT(dCd, 0.5);
+	// the checkpoint is from step 40; the restart runs steps 41-60 with the same gusts
+	r = runTool("wb_fluid", concat(strip, {"--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("b")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_EQ(readText(dir.file("a/forces.csv")), readText(dir.file("b/forces.csv")));
+	std::vector<std::string> other = strip;
+	other[other.size() - 1] = "0.04";  // --ti 0.04
+	r = runTool("wb_fluid", concat(other, {"--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("c")}), dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("was written with --ti 0.05, this run has 0.04"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", concat(common, {"--dim", "2", "--ti", "-0.1", "--out", dir.file("c")}), dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--ti = -0.1 is out of range: must be in [0, 1]"), std::string::npos) << r.err;
+}
+
 // free rotation about the span axis (fluid-benchmarks.md C.6), 2D L/12 in a 10 L x 6 L box where
 // the forced-rotation mean moment crosses zero at omega* = 0.66 (C_M +0.022 at 0.3, +0.007 at 0.6,
 // -0.010 at 0.75, -0.031 at 0.9; measured with wb_fluid forced-rotation --sweep 1 in the same
