@@ -55,6 +55,7 @@ struct RotationResult
 {
 	double omegaStar = 0.0;
 	double cdMean = 0.0, clMean = 0.0, cmMean = 0.0, cdRms = 0.0, clRms = 0.0, cmRms = 0.0;
+	double csRms = 0.0;  // rms side-force coefficient F_z / (q A): 0 while the flow keeps its Z symmetry
 	double cycles = 0.0;
 	long steps = 0;
 	std::size_t cells = 0;
@@ -190,6 +191,8 @@ struct PlateRig
 		const BodyLoads& Ld = ibm->loads(id);
 		return {Ld.F_W.x() / (q * A), Ld.F_W.y() / (q * A), Ld.M_W.z() / (q * A * L)};
 	}
+	// C_S = F_z / (q A) of the last step's loads, the side force along the span (0 in 2D)
+	double sideCoefficient() const { return ibm->loads(id).F_W.z() / (q * A); }
 };
 
 std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts, double omegaStar)
@@ -377,7 +380,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	const double tA = transient * period, tB = tA + cycles * period;
 	RotationResult r;
 	r.omegaStar = omegaStar;
-	double sw = 0.0, s[6] = {0, 0, 0, 0, 0, 0}, slipProjSum = 0.0;
+	double sw = 0.0, s[6] = {0, 0, 0, 0, 0, 0}, slipProjSum = 0.0, csSq = 0.0;
 
 	// checkpoint and restart: the solver's state (fields, IBM bodies, FFTW wisdom) plus this loop's
 	// own (histories, sums, step count, clock)
@@ -392,7 +395,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	                  {"the averaging window ending (--cycles) at t = ", tB}};
 	state.steps = &r.steps;
 	state.turbulence = rig->turbulence;
-	state.scalars = {&sw, &s[0], &s[1], &s[2], &s[3], &s[4], &s[5], &r.slipMax, &r.slipProjMax, &slipProjSum};
+	state.scalars = {&sw, &s[0], &s[1], &s[2], &s[3], &s[4], &s[5], &r.slipMax, &r.slipProjMax, &slipProjSum, &csSq};
 	state.clock = &r.clock;
 	state.series = {&r.t, &r.cd, &r.cl, &r.cm};
 	state.attach(solver, ck.restart);
@@ -417,6 +420,8 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 				s[3 + k] += c[k] * c[k] * h;
 			}
 			sw += h;
+			const double cs = rig->sideCoefficient();
+			csSq += cs * cs * h;
 			r.slipMax = std::max(r.slipMax, rig->ibm->loads(rig->id).slipAfter / rig->U);
 			const double sp = projectedSlip(solver, *rig->ibm, rig->id) / rig->U;
 			r.slipProjMax = std::max(r.slipProjMax, sp);
@@ -439,10 +444,11 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 		r.cdRms = std::sqrt(s[3] / sw);
 		r.clRms = std::sqrt(s[4] / sw);
 		r.cmRms = std::sqrt(s[5] / sw);
+		r.csRms = std::sqrt(csSq / sw);
 		r.slipProjMean = slipProjSum / sw;
 	}
 	else
-		r.cdMean = r.clMean = r.cmMean = r.cdRms = r.clRms = r.cmRms = r.slipProjMean = std::nan("");
+		r.cdMean = r.clMean = r.cmMean = r.cdRms = r.clRms = r.cmRms = r.csRms = r.slipProjMean = std::nan("");
 	r.cmPerRotation = perRotationMeans(r.t, r.cm, tA, tB, period);
 	r.cmStdErr = standardError(r.cmPerRotation);
 	r.cdPhase = phaseMeans(r.t, r.cd, tA, tB, omega, phaseBins);
@@ -513,6 +519,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		result.set("cd_rms", r.cdRms);
 		result.set("cl_rms", r.clRms);
 		result.set("cm_rms", r.cmRms);
+		result.set("cs_rms", r.csRms);
 		result.set("cycles_averaged", r.cycles);
 		result.set("cm_per_rotation", r.cmPerRotation);
 		result.set("cm_mean_stderr", r.cmStdErr);
@@ -533,12 +540,12 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	long steps = 0;
 	std::size_t cells = 0;
 	double span = 1.0, spanPeriodic = 0.0, ti = 0.0;
-	std::vector<double> ws, cds, cls, cms, cdr, clr, cmr;
+	std::vector<double> ws, cds, cls, cms, cdr, clr, cmr, csr;
 	for (double w : list)
 	{
 		const RotationResult r = runOne(opts, w);
-		std::fprintf(stderr, "forced-rotation omega* = %.3f: CD %.3f CL %.3f CM %.4f (rms %.3f %.3f %.4f), %ld steps, %.1f s\n",
-		             w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.steps, r.clock.wall());
+		std::fprintf(stderr, "forced-rotation omega* = %.3f: CD %.3f CL %.3f CM %.4f (rms %.3f %.3f %.4f, CS rms %.2g), %ld steps, %.1f s\n",
+		             w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.csRms, r.steps, r.clock.wall());
 		// qs-models.md section 4 columns (s = sgn omega = +1 here)
 		table.push_back({w, r.cdMean, -r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms});
 		signedRows.push_back({w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.cycles, double(r.steps), r.cmStdErr});
@@ -549,6 +556,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		cdr.push_back(r.cdRms);
 		clr.push_back(r.clRms);
 		cmr.push_back(r.cmRms);
+		csr.push_back(r.csRms);
 		clock.add(r.clock);
 		steps += r.steps;
 		cells = r.cells;
@@ -587,7 +595,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	for (std::size_t k = 0; k < ws.size(); ++k)
 		arr += std::string(k ? ", " : "") + "{\"omega_star\": " + num(ws[k]) + ", \"cd_mean\": " + num(cds[k]) +
 		       ", \"cl_mean\": " + num(cls[k]) + ", \"cm_mean\": " + num(cms[k]) + ", \"cd_rms\": " + num(cdr[k]) +
-		       ", \"cl_rms\": " + num(clr[k]) + ", \"cm_rms\": " + num(cmr[k]) + "}";
+		       ", \"cl_rms\": " + num(clr[k]) + ", \"cm_rms\": " + num(cmr[k]) + ", \"cs_rms\": " + num(csr[k]) + "}";
 	result.setRaw("sweep", arr + "]");
 }
 

@@ -197,7 +197,7 @@ TEST(FluidCli, SpanPeriodicPlateIsTheTwoDimensionalStrip)
 	TempDir dir("wb_fluid_strip");
 	const std::vector<std::string> common = {"forced-rotation", "--n", "8", "--upstream", "2", "--length", "5",
 		"--height", "4", "--omega-star", "0.8", "--retraction", "0.3", "--steps", "40", "--dt", "0.01",
-		"--threads", "1", "--fft", "estimate"};
+		"--transient", "0", "--threads", "1", "--fft", "estimate"};
 	const auto r2 = runTool("wb_fluid", concat(common, {"--dim", "2", "--out", dir.file("d2")}), dir);
 	ASSERT_EQ(r2.exitCode, 0) << r2.err;
 	const auto r3 = runTool("wb_fluid", concat(common, {"--dim", "3", "--width", "0.5", "--span", "0.5",
@@ -206,6 +206,9 @@ TEST(FluidCli, SpanPeriodicPlateIsTheTwoDimensionalStrip)
 	const std::string js = readText(dir.file("d3/summary.json"));
 	EXPECT_EQ(jsonNumber(js, "span"), 0.5);
 	EXPECT_EQ(jsonNumber(js, "span_periodic"), 1.0);
+	// no side force: the strip keeps its uniformity along Z (and the 2D case has none at all)
+	EXPECT_LT(jsonNumber(js, "cs_rms"), 1e-14);
+	EXPECT_EQ(jsonNumber(readText(dir.file("d2/summary.json")), "cs_rms"), 0.0);
 	const auto f2 = readCsv(dir.file("d2/forces.csv")), f3 = readCsv(dir.file("d3/forces.csv"));
 	ASSERT_EQ(f2.rows.size(), 40u);
 	ASSERT_EQ(f3.rows.size(), 40u);
@@ -243,13 +246,17 @@ TEST(FluidCli, ForcedRotationInflowTurbulence)
 	TempDir dir("wb_fluid_fr_ti");
 	const std::vector<std::string> common = {"forced-rotation", "--n", "8", "--upstream", "2", "--length", "5",
 		"--height", "4", "--omega-star", "0.8", "--retraction", "0.3", "--steps", "60", "--dt", "0.01",
-		"--threads", "1", "--fft", "estimate"};
+		"--transient", "0", "--threads", "1", "--fft", "estimate"};
 	const auto r2 = runTool("wb_fluid", concat(common, {"--dim", "2", "--out", dir.file("d2")}), dir);
 	ASSERT_EQ(r2.exitCode, 0) << r2.err;
 	const std::vector<std::string> strip = concat(common, {"--dim", "3", "--width", "0.5", "--span", "0.5", "--ti", "0.05"});
 	auto r = runTool("wb_fluid", concat(strip, {"--checkpoint-every", "40", "--out", dir.file("a")}), dir);
 	ASSERT_EQ(r.exitCode, 0) << r.err;
-	EXPECT_EQ(jsonNumber(readText(dir.file("a/summary.json")), "inflow_intensity"), 0.05);
+	const std::string js = readText(dir.file("a/summary.json"));
+	EXPECT_EQ(jsonNumber(js, "inflow_intensity"), 0.05);
+	// the gusts are three-dimensional: a side force (6e-8 over these 0.6 L/U, while the gusts are
+	// still upstream; the uniform strip's is 1e-31)
+	EXPECT_GT(jsonNumber(js, "cs_rms"), 1e-9);
 	const auto f2 = readCsv(dir.file("d2/forces.csv")), fa = readCsv(dir.file("a/forces.csv"));
 	ASSERT_EQ(fa.rows.size(), 60u);
 	ASSERT_EQ(f2.rows.size(), 60u);
