@@ -58,6 +58,14 @@ std::vector<std::string> concat(std::vector<std::string> a, const std::vector<st
 	return a;
 }
 
+// the small rotating-plate run of the strip tests (add --dim and the span options): L/8 in a
+// 5 L x 4 L box, omega* 0.8, K steps of 0.01 L/U, measured from t = 0
+std::vector<std::string> smallRotation(const std::string& steps)
+{
+	return {"forced-rotation", "--n", "8", "--upstream", "2", "--length", "5", "--height", "4", "--omega-star", "0.8",
+		"--retraction", "0.3", "--steps", steps, "--dt", "0.01", "--transient", "0", "--threads", "1", "--fft", "estimate"};
+}
+
 }  // namespace
 
 TEST(FluidCli, TaylorGreen2dSummary)
@@ -195,9 +203,7 @@ TEST(FluidCli, ForcedRotationPerRotationMoments)
 TEST(FluidCli, SpanPeriodicPlateIsTheTwoDimensionalStrip)
 {
 	TempDir dir("wb_fluid_strip");
-	const std::vector<std::string> common = {"forced-rotation", "--n", "8", "--upstream", "2", "--length", "5",
-		"--height", "4", "--omega-star", "0.8", "--retraction", "0.3", "--steps", "40", "--dt", "0.01",
-		"--transient", "0", "--threads", "1", "--fft", "estimate"};
+	const std::vector<std::string> common = smallRotation("40");
 	const auto r2 = runTool("wb_fluid", concat(common, {"--dim", "2", "--out", dir.file("d2")}), dir);
 	ASSERT_EQ(r2.exitCode, 0) << r2.err;
 	const auto r3 = runTool("wb_fluid", concat(common, {"--dim", "3", "--width", "0.5", "--span", "0.5",
@@ -244,9 +250,7 @@ TEST(FluidCli, SpanPeriodicPlateIsTheTwoDimensionalStrip)
 TEST(FluidCli, ForcedRotationInflowTurbulence)
 {
 	TempDir dir("wb_fluid_fr_ti");
-	const std::vector<std::string> common = {"forced-rotation", "--n", "8", "--upstream", "2", "--length", "5",
-		"--height", "4", "--omega-star", "0.8", "--retraction", "0.3", "--steps", "60", "--dt", "0.01",
-		"--transient", "0", "--threads", "1", "--fft", "estimate"};
+	const std::vector<std::string> common = smallRotation("60");
 	const auto r2 = runTool("wb_fluid", concat(common, {"--dim", "2", "--out", dir.file("d2")}), dir);
 	ASSERT_EQ(r2.exitCode, 0) << r2.err;
 	const std::vector<std::string> strip = concat(common, {"--dim", "3", "--width", "0.5", "--span", "0.5", "--ti", "0.05"});
