@@ -51,6 +51,26 @@ namespace {
 
 const double kPi = 3.14159265358979323846;
 
+// The rig's plate and inflow settings (--span, --ti, --tl) that a restart must share and every
+// summary reports
+struct RigSettings
+{
+	double span = 1.0;          // W / L of the plate (1 in 2D)
+	bool spanPeriodic = false;  // 3D: the plate spans the periodic Z period (no tips)
+	double ti = 0.0;            // inflow turbulence intensity (-)
+	double tl = 0.0;            // its integral scale / L (0 without turbulence)
+	std::vector<std::pair<std::string, double>> checkpointSettings() const
+	{
+		return {{"--span ", span}, {"--ti ", ti}, {"--tl ", tl}};
+	}
+	void report(wb::fluid_cases::FluidCaseResult& result) const
+	{
+		result.set("span", span);
+		result.set("span_periodic", spanPeriodic ? 1.0 : 0.0);
+		result.set("inflow_intensity", ti);
+	}
+};
+
 struct RotationResult
 {
 	double omegaStar = 0.0;
@@ -65,9 +85,7 @@ struct RotationResult
 	// window: its maximum and its time mean (the no-slip the projection leaves)
 	double slipProjMax = 0.0, slipProjMean = 0.0;
 	int passes = 1;  // SolverDef::forcing_passes of the run
-	double span = 1.0;  // W / L of the plate (1 in 2D)
-	bool spanPeriodic = false;  // the plate spans the periodic Z period (3D, no tips)
-	double ti = 0.0;  // inflow turbulence intensity (-)
+	RigSettings settings;  // the rig's span and inflow
 	std::vector<double> t, cd, cl, cm;
 	// mean C_M of each measured rotation, and the standard error of their mean (NaN below two)
 	std::vector<double> cmPerRotation;
@@ -177,12 +195,9 @@ struct PlateRig
 	double L = 1.0, U = 1.0;
 	double q = 0.0;  // dynamic pressure rho U^2 / 2 [Pa]
 	double A = 0.0;  // reference area L W [m^2; m per unit depth in 2D]
-	double span = 1.0;  // W / L (3D; 1 in 2D)
-	bool spanPeriodic = false;  // 3D: the plate spans the periodic Z period (no tips)
+	RigSettings set;  // --span, --ti, --tl
 	std::unique_ptr<Solver> solver;
 	std::shared_ptr<InflowTurbulence> turbulence;  // --ti > 0 only
-	double ti = 0.0;  // inflow turbulence intensity (-)
-	double tl = 0.0;  // its integral scale / L (0 without turbulence)
 	std::unique_ptr<ImmersedBoundary> ibm;
 	int id = -1;
 	// C_D, C_L, C_M of the last step's loads (qs-models.md section 2 with w = +X)
@@ -231,12 +246,12 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 		throw InputError("--span applies to --dim 3 only (the 2D plate is the infinite strip)");
 	if (dim == 3)
 	{
-		rig->span = ic::positiveOption(opts, "span", 1.0);
-		if (rig->span > 2.0 * halfZ * (1.0 + 1e-12))
-			throw InputError("--span = " + ic::shown(rig->span) + " is out of range: must be <= --width = " +
+		rig->set.span = ic::positiveOption(opts, "span", 1.0);
+		if (rig->set.span > 2.0 * halfZ * (1.0 + 1e-12))
+			throw InputError("--span = " + ic::shown(rig->set.span) + " is out of range: must be <= --width = " +
 			                 ic::shown(2.0 * halfZ) + " (chords)");
-		rig->spanPeriodic = rig->span >= 2.0 * halfZ * (1.0 - 1e-12);
-		if (rig->spanPeriodic)
+		rig->set.spanPeriodic = rig->set.span >= 2.0 * halfZ * (1.0 - 1e-12);
+		if (rig->set.spanPeriodic)
 		{
 			def.bc[4].type = BcType::Periodic;
 			def.bc[5].type = BcType::Periodic;
@@ -244,8 +259,8 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	}
 	// uniform inflow by default (every recorded run); --ti adds synthetic turbulence
 	rig->turbulence = ic::attachInflowTurbulence(def, opts, U, L, n, 0.0);
-	rig->ti = rig->turbulence ? rig->turbulence->def().intensity : 0.0;
-	rig->tl = rig->turbulence ? rig->turbulence->def().length_scale / L : 0.0;
+	rig->set.ti = rig->turbulence ? rig->turbulence->def().intensity : 0.0;
+	rig->set.tl = rig->turbulence ? rig->turbulence->def().length_scale / L : 0.0;
 	ic::lesTunnelSettings(def, opts, U, L, re);
 	rig->solver = std::make_unique<Solver>(def);
 	ic::attachLesFromOptions(*rig->solver, opts);
@@ -260,12 +275,12 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	body.shape.retraction = opts.extraDouble("retraction", 0.0) * L / n;
 	// a span-periodic sheet is the period plus both retractions, so that its markers (cell-centred
 	// subdivisions of the retracted span) are evenly spaced across the periodic Z faces
-	const double W = rig->span * L + (rig->spanPeriodic ? 2.0 * body.shape.retraction : 0.0);
+	const double W = rig->set.span * L + (rig->set.spanPeriodic ? 2.0 * body.shape.retraction : 0.0);
 	body.shape.size = Eigen::Vector3d(L, thickness, W);
 	body.state.w_WB = Eigen::Vector3d(0.0, 0.0, omegaStar * U / L);
 	rig->id = rig->ibm->addBody(body);
 	attachToSolver(*rig->solver, *rig->ibm);
-	rig->A = dim == 2 ? L : L * rig->span * L;
+	rig->A = dim == 2 ? L : L * rig->set.span * L;
 	rig->q = 0.5 * def.rho * U * U;
 	return rig;
 }
@@ -387,12 +402,11 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	const CheckpointOptions ck = checkpointOptions(opts);
 	CaseState state;
 	state.name = "forced-rotation";
-	state.settings = {{"--omega-star ", omegaStar},
-	                  {"--span ", rig->span},
-	                  {"--ti ", rig->ti},
-	                  {"--tl ", rig->tl},
-	                  {"the averaging window starting (--transient) at t = ", tA},
-	                  {"the averaging window ending (--cycles) at t = ", tB}};
+	state.settings = {{"--omega-star ", omegaStar}};
+	for (const auto& kv : rig->set.checkpointSettings())
+		state.settings.push_back(kv);
+	state.settings.push_back({"the averaging window starting (--transient) at t = ", tA});
+	state.settings.push_back({"the averaging window ending (--cycles) at t = ", tB});
 	state.steps = &r.steps;
 	state.turbulence = rig->turbulence;
 	state.scalars = {&sw, &s[0], &s[1], &s[2], &s[3], &s[4], &s[5], &r.slipMax, &r.slipProjMax, &slipProjSum, &csSq};
@@ -432,9 +446,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	}
 	r.cells = solver.grid().cells();
 	r.passes = solver.def().forcing_passes;
-	r.span = rig->span;
-	r.spanPeriodic = rig->spanPeriodic;
-	r.ti = rig->ti;
+	r.settings = rig->set;
 	r.cycles = sw / period;
 	if (sw > 0.0)
 	{
@@ -527,9 +539,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		result.set("slip_after_projection_max", r.slipProjMax);
 		result.set("slip_after_projection_mean", r.slipProjMean);
 		result.set("forcing_passes", double(r.passes));
-		result.set("span", r.span);
-		result.set("span_periodic", r.spanPeriodic ? 1.0 : 0.0);
-		result.set("inflow_intensity", r.ti);
+		r.settings.report(result);
 		return;
 	}
 	const std::vector<double> list =
@@ -539,7 +549,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	double cellSteps = 0.0;
 	long steps = 0;
 	std::size_t cells = 0;
-	double span = 1.0, spanPeriodic = 0.0, ti = 0.0;
+	RigSettings settings;  // the same for every run of the sweep
 	std::vector<double> ws, cds, cls, cms, cdr, clr, cmr, csr;
 	for (double w : list)
 	{
@@ -560,9 +570,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		clock.add(r.clock);
 		steps += r.steps;
 		cells = r.cells;
-		span = r.span;
-		spanPeriodic = r.spanPeriodic ? 1.0 : 0.0;
-		ti = r.ti;
+		settings = r.settings;
 		cellSteps += double(r.cells) * double(r.steps);
 	}
 	writeCsv(opts.path("coefficients.csv"), {"omega_star", "CD_mean", "CL_mean", "CM_mean", "CD_rms", "CL_rms", "CM_rms"},
@@ -587,9 +595,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	// the driver's ns_per_cell_step uses cells * steps of the last run; this is the sweep's own
 	result.set("sweep_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * clock.wall() / cellSteps : std::nan(""));
 	result.set("cm_zero_omega_star", zero);
-	result.set("span", span);
-	result.set("span_periodic", spanPeriodic);
-	result.set("inflow_intensity", ti);
+	settings.report(result);
 	std::string arr = "[";
 	const auto num = wb::fluid_cases::FluidCaseResult::formatNumber;
 	for (std::size_t k = 0; k < ws.size(); ++k)
@@ -629,7 +635,7 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	ImmersedBoundary& ibm = *rig->ibm;
 	const double L = rig->L, U = rig->U;
 	const double rho = solver.def().rho;
-	const double inertia = inertiaStar * rho * L * L * L * (rig->dim == 3 ? L * rig->span * L : L);
+	const double inertia = inertiaStar * rho * L * L * L * (rig->dim == 3 ? L * rig->set.span * L : L);
 	const double tA = (tEnd - tAvg) * L / U, tB = tEnd * L / U;
 
 	wb::fluid_cases::StepClock clock;
@@ -641,13 +647,11 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	const CheckpointOptions ck = checkpointOptions(opts);
 	CaseState state;
 	state.name = "free-rotation";
-	state.settings = {{"--omega-star ", omega0},
-	                  {"--span ", rig->span},
-	                  {"--ti ", rig->ti},
-	                  {"--tl ", rig->tl},
-	                  {"--inertia ", inertiaStar},
-	                  {"--t-end ", tEnd},
-	                  {"--t-avg ", tAvg}};
+	state.settings = {{"--omega-star ", omega0}};
+	for (const auto& kv : rig->set.checkpointSettings())
+		state.settings.push_back(kv);
+	for (const auto& kv : {std::pair<std::string, double>{"--inertia ", inertiaStar}, {"--t-end ", tEnd}, {"--t-avg ", tAvg}})
+		state.settings.push_back(kv);
 	state.steps = &steps;
 	state.turbulence = rig->turbulence;
 	state.scalars = {&omega, &angle, &angleA, &sw, &sW, &sW2, &s[0], &s[1], &s[2], &wMin, &wMax, &slipMax};
@@ -702,9 +706,7 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	result.set("steps", double(steps));
 	clock.report(result, double(solver.grid().cells()), steps);
 	result.set("inertia_star", inertiaStar);
-	result.set("span", rig->span);
-	result.set("span_periodic", rig->spanPeriodic ? 1.0 : 0.0);
-	result.set("inflow_intensity", rig->ti);
+	rig->set.report(result);
 	result.set("omega_star_start", omega0);
 	const double nan = std::nan("");
 	const double wMean = sw > 0.0 ? sW / sw : nan;

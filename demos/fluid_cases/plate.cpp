@@ -57,8 +57,8 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	ic::tunnelBoundaries(def, U);
 	// inflow turbulence (the seed: 1 % intensity); it also breaks the mirror symmetry of the set-up,
 	// which the discretisation otherwise keeps to round-off (a symmetric, non-shedding wake)
-	const double ti = opts.extraDouble("ti", 0.01);
 	const auto turbulence = ic::attachInflowTurbulence(def, opts, U, L, n, 0.01);
+	const double ti = turbulence ? turbulence->def().intensity : 0.0;
 	const std::string adv = ic::lesTunnelSettings(def, opts, U, L, re);
 	Solver solver(def);
 	const LesDef les = ic::attachLesFromOptions(solver, opts);
