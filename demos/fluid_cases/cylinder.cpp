@@ -35,8 +35,12 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 	{
 		def.grid.lx = 2.2;
 		def.grid.ly = 0.41;
-		def.grid.nx = int(std::lround(2.2 / dx));
-		def.grid.ny = int(std::lround(0.41 / dx));
+		// the Schaefer-Turek channel is 22 D x 4.1 D: only n with 4.1 n whole gives square cells
+		if (std::abs(4.1 * n - std::round(4.1 * n)) > 1e-6)
+			throw InputError("--n = " + std::to_string(n) + " is out of range for --confined 1: the 0.41 m channel must be a "
+			                 "whole number of cells, 4.1 n (here " + ic::shown(4.1 * n) + "); use a multiple of 10");
+		def.grid.nx = 22 * n;
+		def.grid.ny = int(std::lround(4.1 * n));
 		def.grid.origin_F = {0.0, 0.0, 0.0};
 		for (auto& bc : def.bc)
 			bc.type = BcType::Wall;
@@ -62,8 +66,8 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 		const double height = ic::positiveOption(opts, "height", 20.0);
 		def.grid.lx = length * D;
 		def.grid.ly = height * D;
-		def.grid.nx = int(std::lround(length * n));
-		def.grid.ny = int(std::lround(height * n));
+		def.grid.nx = ic::wholeCells("--length", length, n);
+		def.grid.ny = ic::wholeCells("--height", height, n);
 		def.grid.origin_F = {-8.0 * D, -0.5 * height * D, 0.0};
 		ic::tunnelBoundaries(def, U);
 		centre = Eigen::Vector3d::Zero();

@@ -233,12 +233,12 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 		throw InputError("--length must exceed --upstream + 1 (the plate and its near wake)");
 	def.grid.lx = (up + down) * L;
 	def.grid.ly = 2.0 * half * L;
-	def.grid.nx = int(std::lround((up + down) * n));
-	def.grid.ny = int(std::lround(2.0 * half * n));
+	def.grid.nx = ic::wholeCells("--length", up + down, n);
+	def.grid.ny = ic::wholeCells("--height", 2.0 * half, n);
 	if (dim == 3)
 	{
 		def.grid.lz = 2.0 * halfZ * L;
-		def.grid.nz = int(std::lround(2.0 * halfZ * n));
+		def.grid.nz = ic::wholeCells("--width", 2.0 * halfZ, n);
 	}
 	def.grid.origin_F = {-up * L, -half * L, dim == 3 ? -halfZ * L : 0.0};
 	ic::tunnelBoundaries(def, U);

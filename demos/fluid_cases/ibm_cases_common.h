@@ -169,6 +169,20 @@ inline double positiveOption(const FluidCaseOptions& opts, const std::string& ke
 	return v;
 }
 
+// The cells across a box size of `chords` body lengths at n cells per length: refuses a size that is
+// not a whole number of cells (the solver would otherwise get cells of another size in that
+// direction, silently). `option` names the size, e.g. "--width".
+inline int wholeCells(const std::string& option, double chords, int n)
+{
+	const double cells = chords * n;
+	const double whole = std::round(cells);
+	if (!(std::abs(cells - whole) <= 1e-6 * std::max(1.0, whole)) || whole < 1.0)
+		throw wb::fluid::InputError(option + " = " + shown(chords) + " is out of range at --n " + std::to_string(n) +
+		                            ": must be a whole number of cells (" + shown(chords) + " x " + std::to_string(n) +
+		                            " = " + shown(cells) + ")");
+	return int(whole);
+}
+
 // --ti I and --tl S of the tunnel cases: synthetic inflow turbulence of intensity I (every
 // component, u'_rms / U) and longitudinal integral scale S L (f3's random-Fourier-mode generator,
 // docs/models/inflow_turbulence.md), modes down to 3 dx. The seed's inlet has I = 1 % at a 0.02 L

@@ -46,12 +46,12 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	def.grid.dim = dim;
 	def.grid.lx = length * L;
 	def.grid.ly = height * L;
-	def.grid.nx = int(std::lround(length * n));
-	def.grid.ny = int(std::lround(height * n));
+	def.grid.nx = ic::wholeCells("--length", length, n);
+	def.grid.ny = ic::wholeCells("--height", height, n);
 	if (dim == 3)
 	{
 		def.grid.lz = width * L;
-		def.grid.nz = int(std::lround(width * n));
+		def.grid.nz = ic::wholeCells("--width", width, n);
 	}
 	def.grid.origin_F = {-4.0 * L, -0.5 * height * L, dim == 3 ? -0.5 * width * L : 0.0};
 	ic::tunnelBoundaries(def, U);

@@ -1,11 +1,10 @@
 // wb_fluid, run as a user would: summary.json figures, case files, and input errors.
-#include <cmath>
-
 #include "tool_runner.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -140,6 +139,36 @@ TEST(FluidCli, BadInputIsAClearError)
 	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("dt = 1 s is above the stability limit"), std::string::npos) << r.err;
 	EXPECT_TRUE(dir.entries().empty() || readText(dir.file("summary.json")).empty());
+}
+
+// a box size that is not a whole number of cells is refused by name, in every tunnel case, instead
+// of being rounded to cells of another size in that direction (whole sizes run in the other tests)
+TEST(FluidCli, BoxSizesMustBeWholeCells)
+{
+	TempDir dir("wb_fluid_cells");
+	const struct
+	{
+		std::vector<std::string> args;
+		std::string message;
+	} cases[] = {
+	    {{"forced-rotation", "--dim", "3", "--n", "12", "--width", "4.1"},
+	     "--width = 4.1 is out of range at --n 12: must be a whole number of cells (4.1 x 12 = 49.2)"},
+	    {{"forced-rotation", "--n", "8", "--height", "6.1"}, "--height = 6.1 is out of range at --n 8"},
+	    {{"forced-rotation", "--n", "8", "--upstream", "2", "--length", "5.01"}, "--length = 5.01 is out of range at --n 8"},
+	    {{"plate", "--dim", "3", "--n", "12", "--width", "5.95"}, "--width = 5.95 is out of range at --n 12"},
+	    {{"cylinder", "--n", "16", "--length", "25.01"}, "--length = 25.01 is out of range at --n 16"},
+	    {{"cylinder", "--confined", "1", "--n", "16"},
+	     "--n = 16 is out of range for --confined 1: the 0.41 m channel must be a whole number of cells, 4.1 n (here 65.6)"},
+	};
+	for (const auto& c : cases)
+	{
+		std::vector<std::string> args = c.args;
+		args.insert(args.end(), {"--out", dir.file("bad")});
+		const auto r = runTool("wb_fluid", args, dir);
+		EXPECT_EQ(r.exitCode, 2) << c.message;
+		EXPECT_NE(r.err.find(c.message), std::string::npos) << r.err;
+	}
+	EXPECT_FALSE(std::filesystem::exists(dir.file("bad") + "/summary.json"));
 }
 
 // forced rotation: the per-rotation moment means partition the averaging window (equal rotation

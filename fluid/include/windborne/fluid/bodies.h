@@ -47,8 +47,10 @@ struct ShapeDef
 	Eigen::Vector3d size = Eigen::Vector3d(1.0, 0.0, 1.0);
 	// Sphere / Circle radius [m] (> 0)
 	double radius = 0.5;
-	// retraction of the markers into a closed body [m] (Breugem 2012 uses about 0.3 dx);
-	// ignored for a zero-thickness plate; 0 <= retraction < half the smallest size
+	// retraction of the markers into the body [m] (Breugem 2012 uses about 0.3 dx). A closed body's
+	// surface moves inwards; a zero-thickness plate's sheet keeps its plane and its edges move in
+	// (chord and span shrink by twice the retraction). 0 <= retraction < half the smallest size
+	// (of the chord and span for a zero-thickness plate, of the thickness for a resolved one)
 	double retraction = 0.0;
 };
 
