@@ -7,7 +7,7 @@
 //                            [--les vreman|wale|none] [--advection central|quick] [--retraction 0]
 //                            [--kernel roma|peskin|hat] [--iterations 3] [--forcing-passes 1]
 //                            [--upstream 6|4] [--length 20|12] [--height 12|8] [--width 6] [--span 1]
-//                            [--ti 0] [--tl 0.5]
+//                            [--ti 0] [--tl 0.5] [--z-shift 0]
 //                            [--sweep 1 [--omega-list 0.1,0.25,...]] [--fft measure|estimate]
 //                            [--phase-bins 12] [--checkpoint-every K] [--restart FILE] --out DIR
 //
@@ -17,7 +17,10 @@
 // 2D case, with no tips (markers evenly spaced across the period, the span edges not retracted).
 // The inflow is uniform unless --ti I > 0 adds synthetic turbulence of intensity I and integral
 // scale --tl L (as the plate case; the seed's inlet has I = 1 %). Without it a strip stays uniform
-// along Z to round-off, i.e. it computes the 2D flow.
+// along Z to round-off, i.e. it computes the 2D flow. --z-shift S (3D, cells in [0, 1)) moves the
+// plate by S dx along Z from the box centre (a cell face when --width x --n is even): the tips'
+// position in their cells, which the rotation never changes and which moves the 3D moment by up to
+// 0.013 at 12-16 cells per chord (docs/validation/forced-rotation.md, session 7).
 // Coefficients as qs-models.md section 2 with the wind w = +X: C_D = F_x / (q A),
 // C_L = F_y / (q A) (lift along Z x w = +Y), C_M = M_z / (q A L), q = rho U^2 / 2, A = L W
 // (2D: A = L per unit depth). Means and rms (sqrt of the mean square, which includes the mean,
@@ -59,15 +62,19 @@ struct RigSettings
 	bool spanPeriodic = false;  // 3D: the plate spans the periodic Z period (no tips)
 	double ti = 0.0;            // inflow turbulence intensity (-)
 	double tl = 0.0;            // its integral scale / L (0 without turbulence)
+	// 3D: the plate's shift along Z from the box centre, in cells (the tips' sub-cell position,
+	// which a rotation about Z never changes; docs/validation/forced-rotation.md, session 7)
+	double zShift = 0.0;
 	std::vector<std::pair<std::string, double>> checkpointSettings() const
 	{
-		return {{"--span ", span}, {"--ti ", ti}, {"--tl ", tl}};
+		return {{"--span ", span}, {"--ti ", ti}, {"--tl ", tl}, {"--z-shift ", zShift}};
 	}
 	void report(wb::fluid_cases::FluidCaseResult& result) const
 	{
 		result.set("span", span);
 		result.set("span_periodic", spanPeriodic ? 1.0 : 0.0);
 		result.set("inflow_intensity", ti);
+		result.set("z_shift_cells", zShift);
 	}
 };
 
@@ -244,6 +251,8 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	ic::tunnelBoundaries(def, U);
 	if (dim == 2 && opts.has("span"))
 		throw InputError("--span applies to --dim 3 only (the 2D plate is the infinite strip)");
+	if (dim == 2 && opts.has("z-shift"))
+		throw InputError("--z-shift applies to --dim 3 only (the 2D plate has no tips)");
 	if (dim == 3)
 	{
 		rig->set.span = ic::positiveOption(opts, "span", 1.0);
@@ -251,6 +260,9 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 			throw InputError("--span = " + ic::shown(rig->set.span) + " is out of range: must be <= --width = " +
 			                 ic::shown(2.0 * halfZ) + " (chords)");
 		rig->set.spanPeriodic = rig->set.span >= 2.0 * halfZ * (1.0 - 1e-12);
+		rig->set.zShift = opts.extraDouble("z-shift", 0.0);
+		if (!(rig->set.zShift >= 0.0 && rig->set.zShift < 1.0))
+			throw InputError("--z-shift = " + ic::shown(rig->set.zShift) + " is out of range: must be in [0, 1) (cells)");
 		if (rig->set.spanPeriodic)
 		{
 			def.bc[4].type = BcType::Periodic;
@@ -277,6 +289,7 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	// subdivisions of the retracted span) are evenly spaced across the periodic Z faces
 	const double W = rig->set.span * L + (rig->set.spanPeriodic ? 2.0 * body.shape.retraction : 0.0);
 	body.shape.size = Eigen::Vector3d(L, thickness, W);
+	body.state.p_GB = Eigen::Vector3d(0.0, 0.0, rig->set.zShift * L / n);
 	body.state.w_WB = Eigen::Vector3d(0.0, 0.0, omegaStar * U / L);
 	rig->id = rig->ibm->addBody(body);
 	attachToSolver(*rig->solver, *rig->ibm);

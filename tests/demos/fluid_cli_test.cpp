@@ -273,6 +273,53 @@ TEST(FluidCli, SpanPeriodicPlateIsTheTwoDimensionalStrip)
 	EXPECT_NE(flat.err.find("--span applies to --dim 3 only"), std::string::npos) << flat.err;
 }
 
+// --z-shift: the plate moved along Z by a fraction of a cell. A tipless strip is uniform along Z and
+// its markers are spaced one cell apart, so the kernel's partition of unity makes it the same strip
+// at any shift: still the 2D loads, step by step. A plate with tips is not (the tips' sub-cell
+// position is what the option varies), and a restart must keep the shift.
+TEST(FluidCli, ZShiftMovesOnlyThePlateWithTips)
+{
+	TempDir dir("wb_fluid_zshift");
+	const std::vector<std::string> common = smallRotation("40");
+	auto r = runTool("wb_fluid", concat(common, {"--dim", "2", "--out", dir.file("d2")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	r = runTool("wb_fluid", concat(common, {"--dim", "3", "--width", "0.5", "--span", "0.5", "--z-shift", "0.5",
+		"--out", dir.file("strip")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_EQ(jsonNumber(readText(dir.file("strip/summary.json")), "z_shift_cells"), 0.5);
+	const auto f2 = readCsv(dir.file("d2/forces.csv")), fs = readCsv(dir.file("strip/forces.csv"));
+	ASSERT_EQ(f2.rows.size(), 40u);
+	ASSERT_EQ(fs.rows.size(), 40u);
+	for (std::size_t k = 0; k < 40; ++k)
+		for (int j = 1; j < 4; ++j)
+			EXPECT_NEAR(fs.rows[k][j], f2.rows[k][j], 1e-9) << "step " << k + 1 << " column " << j;
+	// a plate with tips, unshifted and shifted by half a cell: the loads differ by percent
+	const std::vector<std::string> tips = concat(common, {"--dim", "3", "--width", "1", "--span", "0.5"});
+	r = runTool("wb_fluid", concat(tips, {"--out", dir.file("t0")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	r = runTool("wb_fluid", concat(tips, {"--z-shift", "0.5", "--checkpoint-every", "20", "--out", dir.file("t5")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const auto t0 = readCsv(dir.file("t0/forces.csv")), t5 = readCsv(dir.file("t5/forces.csv"));
+	ASSERT_EQ(t0.rows.size(), 40u);
+	ASSERT_EQ(t5.rows.size(), 40u);
+	EXPECT_GT(std::fabs(t5.rows[39][1] - t0.rows[39][1]), 1e-2 * std::fabs(t0.rows[39][1]));  // C_D
+	EXPECT_GT(std::fabs(t5.rows[39][3] - t0.rows[39][3]), 1e-2 * std::fabs(t0.rows[39][3]));  // C_M
+	r = runTool("wb_fluid", concat(tips, {"--z-shift", "0.25", "--restart", dir.file("t5/checkpoint.bin"),
+		"--out", dir.file("t6")}), dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("was written with --z-shift 0.5, this run has 0.25"), std::string::npos) << r.err;
+	for (const char* bad : {"1", "-0.1"})
+	{
+		r = runTool("wb_fluid", concat(tips, {"--z-shift", bad, "--out", dir.file("bad")}), dir);
+		EXPECT_EQ(r.exitCode, 2);
+		EXPECT_NE(r.err.find(std::string("--z-shift = ") + bad + " is out of range: must be in [0, 1) (cells)"),
+		          std::string::npos) << r.err;
+	}
+	r = runTool("wb_fluid", concat(common, {"--dim", "2", "--z-shift", "0.5", "--out", dir.file("bad")}), dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--z-shift applies to --dim 3 only"), std::string::npos) << r.err;
+}
+
 // --ti: synthetic inflow turbulence in the rotation rig. It reaches the plate and breaks the
 // strip's uniformity along Z (the loads leave the 2D ones), it is a pure function of (x, t), so a
 // restart is still bit for bit, and a restart with another intensity is refused by name.
