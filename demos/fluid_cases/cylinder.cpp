@@ -36,7 +36,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 		def.grid.lx = 2.2;
 		def.grid.ly = 0.41;
 		// the Schaefer-Turek channel is 22 D x 4.1 D: only n with 4.1 n whole gives square cells
-		if (std::abs(4.1 * n - std::round(4.1 * n)) > 1e-6)
+		if (!ic::isWholeCellCount(4.1 * n))
 			throw InputError("--n = " + std::to_string(n) + " is out of range for --confined 1: the 0.41 m channel must be a "
 			                 "whole number of cells, 4.1 n (here " + ic::shown(4.1 * n) + "); use a multiple of 10");
 		def.grid.nx = 22 * n;

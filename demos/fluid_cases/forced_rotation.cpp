@@ -54,8 +54,8 @@ namespace {
 
 const double kPi = 3.14159265358979323846;
 
-// The rig's plate and inflow settings (--span, --ti, --tl) that a restart must share and every
-// summary reports
+// The rig's plate and inflow settings (--span, --ti, --tl, --z-shift) that a restart must share and
+// every summary reports
 struct RigSettings
 {
 	double span = 1.0;          // W / L of the plate (1 in 2D)
@@ -92,7 +92,7 @@ struct RotationResult
 	// window: its maximum and its time mean (the no-slip the projection leaves)
 	double slipProjMax = 0.0, slipProjMean = 0.0;
 	int passes = 1;  // SolverDef::forcing_passes of the run
-	RigSettings settings;  // the rig's span and inflow
+	RigSettings settings;  // the rig's plate and inflow settings
 	std::vector<double> t, cd, cl, cm;
 	// mean C_M of each measured rotation, and the standard error of their mean (NaN below two)
 	std::vector<double> cmPerRotation;
@@ -202,7 +202,7 @@ struct PlateRig
 	double L = 1.0, U = 1.0;
 	double q = 0.0;  // dynamic pressure rho U^2 / 2 [Pa]
 	double A = 0.0;  // reference area L W [m^2; m per unit depth in 2D]
-	RigSettings set;  // --span, --ti, --tl
+	RigSettings set;  // --span, --ti, --tl, --z-shift
 	std::unique_ptr<Solver> solver;
 	std::shared_ptr<InflowTurbulence> turbulence;  // --ti > 0 only
 	std::unique_ptr<ImmersedBoundary> ibm;
@@ -415,11 +415,10 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	const CheckpointOptions ck = checkpointOptions(opts);
 	CaseState state;
 	state.name = "forced-rotation";
-	state.settings = {{"--omega-star ", omegaStar}};
-	for (const auto& kv : rig->set.checkpointSettings())
-		state.settings.push_back(kv);
-	state.settings.push_back({"the averaging window starting (--transient) at t = ", tA});
-	state.settings.push_back({"the averaging window ending (--cycles) at t = ", tB});
+	state.settings = rig->set.checkpointSettings();
+	state.settings.insert(state.settings.begin(), {"--omega-star ", omegaStar});
+	state.settings.insert(state.settings.end(), {{"the averaging window starting (--transient) at t = ", tA},
+	                                             {"the averaging window ending (--cycles) at t = ", tB}});
 	state.steps = &r.steps;
 	state.turbulence = rig->turbulence;
 	state.scalars = {&sw, &s[0], &s[1], &s[2], &s[3], &s[4], &s[5], &r.slipMax, &r.slipProjMax, &slipProjSum, &csSq};
@@ -660,11 +659,9 @@ WB_FLUID_CASE(runFreeRotation, "free-rotation",
 	const CheckpointOptions ck = checkpointOptions(opts);
 	CaseState state;
 	state.name = "free-rotation";
-	state.settings = {{"--omega-star ", omega0}};
-	for (const auto& kv : rig->set.checkpointSettings())
-		state.settings.push_back(kv);
-	for (const auto& kv : {std::pair<std::string, double>{"--inertia ", inertiaStar}, {"--t-end ", tEnd}, {"--t-avg ", tAvg}})
-		state.settings.push_back(kv);
+	state.settings = rig->set.checkpointSettings();
+	state.settings.insert(state.settings.begin(), {"--omega-star ", omega0});
+	state.settings.insert(state.settings.end(), {{"--inertia ", inertiaStar}, {"--t-end ", tEnd}, {"--t-avg ", tAvg}});
 	state.steps = &steps;
 	state.turbulence = rig->turbulence;
 	state.scalars = {&omega, &angle, &angleA, &sw, &sW, &sW2, &s[0], &s[1], &s[2], &wMin, &wMax, &slipMax};

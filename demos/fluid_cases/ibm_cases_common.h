@@ -169,18 +169,23 @@ inline double positiveOption(const FluidCaseOptions& opts, const std::string& ke
 	return v;
 }
 
+// whether a cell count computed from a size in body lengths is whole, to round-off in the product
+inline bool isWholeCellCount(double cells)
+{
+	return std::abs(cells - std::round(cells)) <= 1e-6 * std::max(1.0, std::round(cells));
+}
+
 // The cells across a box size of `chords` body lengths at n cells per length: refuses a size that is
 // not a whole number of cells (the solver would otherwise get cells of another size in that
 // direction, silently). `option` names the size, e.g. "--width".
 inline int wholeCells(const std::string& option, double chords, int n)
 {
 	const double cells = chords * n;
-	const double whole = std::round(cells);
-	if (!(std::abs(cells - whole) <= 1e-6 * std::max(1.0, whole)) || whole < 1.0)
+	if (!isWholeCellCount(cells))
 		throw wb::fluid::InputError(option + " = " + shown(chords) + " is out of range at --n " + std::to_string(n) +
 		                            ": must be a whole number of cells (" + shown(chords) + " x " + std::to_string(n) +
 		                            " = " + shown(cells) + ")");
-	return int(whole);
+	return int(std::round(cells));
 }
 
 // --ti I and --tl S of the tunnel cases: synthetic inflow turbulence of intensity I (every
