@@ -170,9 +170,10 @@ inline double positiveOption(const FluidCaseOptions& opts, const std::string& ke
 }
 
 // whether a cell count computed from a size in body lengths is whole, to round-off in the product
+// (an absolute 1e-6 cell: a relative bound would let a large count through with a fraction of a cell)
 inline bool isWholeCellCount(double cells)
 {
-	return std::abs(cells - std::round(cells)) <= 1e-6 * std::max(1.0, std::round(cells));
+	return std::abs(cells - std::round(cells)) <= 1e-6;
 }
 
 // The cells across a box size of `chords` body lengths at n cells per length: refuses a size that is

@@ -159,6 +159,9 @@ TEST(FluidCli, BoxSizesMustBeWholeCells)
 	    {{"cylinder", "--n", "16", "--length", "25.01"}, "--length = 25.01 is out of range at --n 16"},
 	    {{"cylinder", "--confined", "1", "--n", "16"},
 	     "--n = 16 is out of range for --confined 1: the 0.41 m channel must be a whole number of cells, 4.1 n (here 65.6)"},
+	    // a hundredth of a cell is refused in a large count too (the bound is absolute, not relative)
+	    {{"forced-rotation", "--n", "100000", "--height", "6.0000001"}, "--height = 6.0000001 is out of range at --n 100000"},
+	    {{"cylinder", "--confined", "1", "--n", "99999"}, "--n = 99999 is out of range for --confined 1"},
 	};
 	for (const auto& c : cases)
 	{
