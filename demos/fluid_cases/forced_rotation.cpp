@@ -82,7 +82,9 @@ struct RotationResult
 {
 	double omegaStar = 0.0;
 	double cdMean = 0.0, clMean = 0.0, cmMean = 0.0, cdRms = 0.0, clRms = 0.0, cmRms = 0.0;
-	double csRms = 0.0;  // rms side-force coefficient F_z / (q A): 0 while the flow keeps its Z symmetry
+	// mean and rms side-force coefficient C_S = F_z / (q A) over the window: both 0 while the flow
+	// keeps its Z symmetry (a plate placed symmetrically in the grid, uniform inflow)
+	double csMean = 0.0, csRms = 0.0;
 	double cycles = 0.0;
 	long steps = 0;
 	std::size_t cells = 0;
@@ -93,7 +95,7 @@ struct RotationResult
 	double slipProjMax = 0.0, slipProjMean = 0.0;
 	int passes = 1;  // SolverDef::forcing_passes of the run
 	RigSettings settings;  // the rig's plate and inflow settings
-	std::vector<double> t, cd, cl, cm;
+	std::vector<double> t, cd, cl, cm, cs;  // per step; cs is 0 in 2D
 	// mean C_M of each measured rotation, and the standard error of their mean (NaN below two)
 	std::vector<double> cmPerRotation;
 	double cmStdErr = 0.0;
@@ -408,7 +410,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	const double tA = transient * period, tB = tA + cycles * period;
 	RotationResult r;
 	r.omegaStar = omegaStar;
-	double sw = 0.0, s[6] = {0, 0, 0, 0, 0, 0}, slipProjSum = 0.0, csSq = 0.0;
+	double sw = 0.0, s[6] = {0, 0, 0, 0, 0, 0}, slipProjSum = 0.0, csSum = 0.0, csSq = 0.0;
 
 	// checkpoint and restart: the solver's state (fields, IBM bodies, FFTW wisdom) plus this loop's
 	// own (histories, sums, step count, clock)
@@ -421,9 +423,9 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 	                                             {"the averaging window ending (--cycles) at t = ", tB}});
 	state.steps = &r.steps;
 	state.turbulence = rig->turbulence;
-	state.scalars = {&sw, &s[0], &s[1], &s[2], &s[3], &s[4], &s[5], &r.slipMax, &r.slipProjMax, &slipProjSum, &csSq};
+	state.scalars = {&sw, &s[0], &s[1], &s[2], &s[3], &s[4], &s[5], &r.slipMax, &r.slipProjMax, &slipProjSum, &csSum, &csSq};
 	state.clock = &r.clock;
-	state.series = {&r.t, &r.cd, &r.cl, &r.cm};
+	state.series = {&r.t, &r.cd, &r.cl, &r.cm, &r.cs};
 	state.attach(solver, ck.restart);
 
 	while (opts.steps >= 0 ? r.steps < opts.steps : solver.time() < tB - 1e-12)
@@ -436,6 +438,8 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 		r.cd.push_back(c[0]);
 		r.cl.push_back(c[1]);
 		r.cm.push_back(c[2]);
+		const double cs = rig->sideCoefficient();
+		r.cs.push_back(cs);
 		if (solver.time() > tA + 1e-12)
 		{
 			// the step's loads are its mean impulse: weight by dt
@@ -446,7 +450,7 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 				s[3 + k] += c[k] * c[k] * h;
 			}
 			sw += h;
-			const double cs = rig->sideCoefficient();
+			csSum += cs * h;
 			csSq += cs * cs * h;
 			r.slipMax = std::max(r.slipMax, rig->ibm->loads(rig->id).slipAfter / rig->U);
 			const double sp = projectedSlip(solver, *rig->ibm, rig->id) / rig->U;
@@ -468,11 +472,12 @@ RotationResult runOne(const wb::fluid_cases::FluidCaseOptions& opts, double omeg
 		r.cdRms = std::sqrt(s[3] / sw);
 		r.clRms = std::sqrt(s[4] / sw);
 		r.cmRms = std::sqrt(s[5] / sw);
+		r.csMean = csSum / sw;
 		r.csRms = std::sqrt(csSq / sw);
 		r.slipProjMean = slipProjSum / sw;
 	}
 	else
-		r.cdMean = r.clMean = r.cmMean = r.cdRms = r.clRms = r.cmRms = r.csRms = r.slipProjMean = std::nan("");
+		r.cdMean = r.clMean = r.cmMean = r.cdRms = r.clRms = r.cmRms = r.csMean = r.csRms = r.slipProjMean = std::nan("");
 	r.cmPerRotation = perRotationMeans(r.t, r.cm, tA, tB, period);
 	r.cmStdErr = standardError(r.cmPerRotation);
 	r.cdPhase = phaseMeans(r.t, r.cd, tA, tB, omega, phaseBins);
@@ -520,8 +525,8 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		const RotationResult r = runOne(opts, opts.extraDouble("omega-star", 0.75));
 		std::vector<std::vector<double>> rows;
 		for (std::size_t i = 0; i < r.t.size(); ++i)
-			rows.push_back({r.t[i], r.cd[i], r.cl[i], r.cm[i]});
-		writeCsv(opts.path("forces.csv"), {"t", "cd", "cl", "cm"}, rows);
+			rows.push_back({r.t[i], r.cd[i], r.cl[i], r.cm[i], r.cs[i]});
+		writeCsv(opts.path("forces.csv"), {"t", "cd", "cl", "cm", "cs"}, rows);
 		char title[96];
 		std::snprintf(title, sizeof title, "forced rotation, omega* = %.3g", r.omegaStar);
 		ic::plotHistory(opts.path("forced_rotation_forces.png"), title, r.t, {r.cd, r.cl, r.cm},
@@ -543,6 +548,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		result.set("cd_rms", r.cdRms);
 		result.set("cl_rms", r.clRms);
 		result.set("cm_rms", r.cmRms);
+		result.set("cs_mean", r.csMean);
 		result.set("cs_rms", r.csRms);
 		result.set("cycles_averaged", r.cycles);
 		result.set("cm_per_rotation", r.cmPerRotation);
@@ -562,15 +568,16 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	long steps = 0;
 	std::size_t cells = 0;
 	RigSettings settings;  // the same for every run of the sweep
-	std::vector<double> ws, cds, cls, cms, cdr, clr, cmr, csr;
+	std::vector<double> ws, cds, cls, cms, cdr, clr, cmr, csm, csr;
 	for (double w : list)
 	{
 		const RotationResult r = runOne(opts, w);
-		std::fprintf(stderr, "forced-rotation omega* = %.3f: CD %.3f CL %.3f CM %.4f (rms %.3f %.3f %.4f, CS rms %.2g), %ld steps, %.1f s\n",
-		             w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.csRms, r.steps, r.clock.wall());
+		std::fprintf(stderr, "forced-rotation omega* = %.3f: CD %.3f CL %.3f CM %.4f (rms %.3f %.3f %.4f, CS mean %.2g rms %.2g), %ld steps, %.1f s\n",
+		             w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.csMean, r.csRms, r.steps, r.clock.wall());
 		// qs-models.md section 4 columns (s = sgn omega = +1 here)
 		table.push_back({w, r.cdMean, -r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms});
-		signedRows.push_back({w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.cycles, double(r.steps), r.cmStdErr});
+		signedRows.push_back({w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.csMean, r.csRms, r.cycles,
+		                      double(r.steps), r.cmStdErr});
 		ws.push_back(w);
 		cds.push_back(r.cdMean);
 		cls.push_back(r.clMean);
@@ -578,6 +585,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 		cdr.push_back(r.cdRms);
 		clr.push_back(r.clRms);
 		cmr.push_back(r.cmRms);
+		csm.push_back(r.csMean);
 		csr.push_back(r.csRms);
 		clock.add(r.clock);
 		steps += r.steps;
@@ -588,7 +596,9 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	writeCsv(opts.path("coefficients.csv"), {"omega_star", "CD_mean", "CL_mean", "CM_mean", "CD_rms", "CL_rms", "CM_rms"},
 	         table);
 	writeCsv(opts.path("sweep_signed.csv"),
-	         {"omega_star", "cd_mean", "cl_mean", "cm_mean", "cd_rms", "cl_rms", "cm_rms", "cycles", "steps", "cm_stderr"}, signedRows);
+	         {"omega_star", "cd_mean", "cl_mean", "cm_mean", "cd_rms", "cl_rms", "cm_rms", "cs_mean", "cs_rms", "cycles", "steps",
+	          "cm_stderr"},
+	         signedRows);
 	ic::plotHistory(opts.path("forced_rotation_means.png"), "forced rotation: cycle means (signed, omega > 0)", ws,
 	                {cds, cls, cms}, {"C_D mean", "C_L mean", "C_M mean"}, "omega* = omega L / U");
 	ic::plotHistory(opts.path("forced_rotation_rms.png"), "forced rotation: cycle rms", ws, {cdr, clr, cmr},
@@ -613,7 +623,8 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	for (std::size_t k = 0; k < ws.size(); ++k)
 		arr += std::string(k ? ", " : "") + "{\"omega_star\": " + num(ws[k]) + ", \"cd_mean\": " + num(cds[k]) +
 		       ", \"cl_mean\": " + num(cls[k]) + ", \"cm_mean\": " + num(cms[k]) + ", \"cd_rms\": " + num(cdr[k]) +
-		       ", \"cl_rms\": " + num(clr[k]) + ", \"cm_rms\": " + num(cmr[k]) + ", \"cs_rms\": " + num(csr[k]) + "}";
+		       ", \"cl_rms\": " + num(clr[k]) + ", \"cm_rms\": " + num(cmr[k]) + ", \"cs_mean\": " + num(csm[k]) +
+		       ", \"cs_rms\": " + num(csr[k]) + "}";
 	result.setRaw("sweep", arr + "]");
 }
 

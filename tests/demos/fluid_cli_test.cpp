@@ -247,16 +247,23 @@ TEST(FluidCli, SpanPeriodicPlateIsTheTwoDimensionalStrip)
 	// no side force: the strip keeps its uniformity along Z (and the 2D case has none at all)
 	EXPECT_LT(jsonNumber(js, "cs_rms"), 1e-14);
 	EXPECT_EQ(jsonNumber(readText(dir.file("d2/summary.json")), "cs_rms"), 0.0);
+	EXPECT_LT(std::fabs(jsonNumber(js, "cs_mean")), 1e-14);
 	const auto f2 = readCsv(dir.file("d2/forces.csv")), f3 = readCsv(dir.file("d3/forces.csv"));
 	ASSERT_EQ(f2.rows.size(), 40u);
 	ASSERT_EQ(f3.rows.size(), 40u);
+	EXPECT_EQ(f3.header, "t,cd,cl,cm,cs");
 	double largest = 0.0;
 	for (std::size_t k = 0; k < 40; ++k)
+	{
 		for (int j = 1; j < 4; ++j)
 		{
 			largest = std::max(largest, std::fabs(f2.rows[k][j]));
 			EXPECT_NEAR(f3.rows[k][j], f2.rows[k][j], 1e-9) << "step " << k + 1 << " column " << j;
 		}
+		// the side force of each step: none in 2D, none on the uniform strip
+		EXPECT_EQ(f2.rows[k][4], 0.0);
+		EXPECT_LT(std::fabs(f3.rows[k][4]), 1e-14) << "step " << k + 1;
+	}
 	EXPECT_GT(largest, 0.1);  // the loads compared are not all near zero
 	// a plate with tips (span below the period) is a different flow
 	const auto r3t = runTool("wb_fluid", concat(common, {"--dim", "3", "--width", "1", "--span", "0.5",
@@ -307,6 +314,26 @@ TEST(FluidCli, ZShiftMovesOnlyThePlateWithTips)
 	ASSERT_EQ(t5.rows.size(), 40u);
 	EXPECT_GT(std::fabs(t5.rows[39][1] - t0.rows[39][1]), 1e-2 * std::fabs(t0.rows[39][1]));  // C_D
 	EXPECT_GT(std::fabs(t5.rows[39][3] - t0.rows[39][3]), 1e-2 * std::fabs(t0.rows[39][3]));  // C_M
+	// side force: none while plate and grid are mirror images about the plate's mid-span; the
+	// shifted plate has lost that symmetry
+	double cs0 = 0.0, cs5 = 0.0;
+	for (std::size_t k = 0; k < 40; ++k)
+	{
+		cs0 = std::max(cs0, std::fabs(t0.rows[k][4]));
+		cs5 = std::max(cs5, std::fabs(t5.rows[k][4]));
+	}
+	EXPECT_LT(cs0, 1e-10);
+	EXPECT_GT(cs5, 1e-6);
+	// the summary's cs_mean and cs_rms are those of the column (40 equal steps, all in the window)
+	double sum = 0.0, sq = 0.0;
+	for (std::size_t k = 0; k < 40; ++k)
+	{
+		sum += t5.rows[k][4];
+		sq += t5.rows[k][4] * t5.rows[k][4];
+	}
+	const std::string js5 = readText(dir.file("t5/summary.json"));
+	EXPECT_NEAR(jsonNumber(js5, "cs_mean"), sum / 40.0, 1e-9 * cs5);
+	EXPECT_NEAR(jsonNumber(js5, "cs_rms"), std::sqrt(sq / 40.0), 1e-9 * cs5);
 	r = runTool("wb_fluid", concat(tips, {"--z-shift", "0.25", "--restart", dir.file("t5/checkpoint.bin"),
 		"--out", dir.file("t6")}), dir);
 	EXPECT_EQ(r.exitCode, 2);
