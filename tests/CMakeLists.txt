@@ -19,7 +19,8 @@ file(GLOB WB_DEMO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demos/*.cp
 if(WB_DEMO_TESTS AND WB_BUILD_DEMOS)
   add_executable(demo_tests ${WB_DEMO_TESTS})
   target_link_libraries(demo_tests PRIVATE windborne_demo_common GTest::gtest GTest::gtest_main)
-  target_compile_definitions(demo_tests PRIVATE WB_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  target_compile_definitions(demo_tests PRIVATE WB_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
+                                                WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # the tests run these tools as a user would
   foreach(tool wb_flight wb_sweep wb_scene wb_fluid)
     if(TARGET ${tool})

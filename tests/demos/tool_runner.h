@@ -78,10 +78,10 @@ inline std::string readText(const std::string& path)
 	return os.str();
 }
 
-// Runs WB_BIN_DIR/<tool> args... with the working directory `cwd`; stdout and stderr captured.
-inline ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, const TempDir& cwd)
+// Runs the program at `path` with args... in the working directory `cwd`; stdout and stderr captured.
+inline ToolRun runProgram(const std::string& path, const std::vector<std::string>& args, const TempDir& cwd)
 {
-	std::string cmd = "cd " + quote(cwd.path()) + " && " + quote(std::string(WB_BIN_DIR) + "/" + tool);
+	std::string cmd = "cd " + quote(cwd.path()) + " && " + quote(path);
 	for (const std::string& a : args) cmd += " " + quote(a);
 	cmd += " > .stdout 2> .stderr";
 	const int status = std::system(cmd.c_str());
@@ -92,6 +92,12 @@ inline ToolRun runTool(const std::string& tool, const std::vector<std::string>& 
 	std::filesystem::remove(cwd.file(".stdout"));
 	std::filesystem::remove(cwd.file(".stderr"));
 	return r;
+}
+
+// Runs WB_BIN_DIR/<tool> args... with the working directory `cwd`; stdout and stderr captured.
+inline ToolRun runTool(const std::string& tool, const std::vector<std::string>& args, const TempDir& cwd)
+{
+	return runProgram(std::string(WB_BIN_DIR) + "/" + tool, args, cwd);
 }
 
 // A CSV file as a header line and rows of numbers (every cell parsed strictly).
