@@ -24,12 +24,12 @@
 // Coefficients as qs-models.md section 2 with the wind w = +X: C_D = F_x / (q A),
 // C_L = F_y / (q A) (lift along Z x w = +Y), C_M = M_z / (q A L), q = rho U^2 / 2, A = L W
 // (2D: A = L per unit depth), and the side force C_S = F_z / (q A) (0 in 2D and while the flow
-// keeps its mirror symmetry in Z). forces.csv holds t, cd, cl, cm, cs per step. Means and rms (sqrt of the mean square, which includes the mean,
-// as qs-models.md section 4) are time averages over whole rotations after the transient ones;
-// a single run also reports the mean C_M of each measured rotation (cm_per_rotation) and the
-// standard error of their mean (cm_mean_stderr), the scatter the sign of C_M must be read against,
-// cs_mean and cs_rms,
-// and phase.csv / forced_rotation_phase.png: the window means of C_D, C_L, C_M in --phase-bins
+// keeps its mirror symmetry in Z). forces.csv holds t, cd, cl, cm, cs per step. Means and rms
+// (sqrt of the mean square, which includes the mean, as qs-models.md section 4) are time averages
+// over whole rotations after the transient ones, C_S's among them (cs_mean, cs_rms); a single run
+// also reports the mean C_M of each measured rotation (cm_per_rotation) and the standard error of
+// their mean (cm_mean_stderr), the scatter the sign of C_M must be read against, and
+// phase.csv / forced_rotation_phase.png: the window means of C_D, C_L, C_M in --phase-bins
 // (default 12) equal bins of the angle of attack alpha = omega t mod 180 deg, the angle from the
 // wind (+X) to the chord (0 edge-on at t = 0, 90 broadside), as the seed's Fig. 9 plots them.
 // The sweep also writes coefficients.csv in the qs-models.md section 4 table format, where the
