@@ -131,7 +131,8 @@ TEST(OpenFoamCaseScripts, MakeCaseRefusesBadInputByName)
 		{{"--n", "7", "--omega-star", "1"}, "--n = 7 is out of range: must be an even integer >= 4"},
 		{{"--omega-star", "0"}, "--omega-star = '0' is out of range: must be in (0, 10]"},
 		{{}, "--omega-star = '' is out of range"},
-		{{"--omega-star", "1", "--rotations", "1"}, "--rotations = 1 is out of range: must be >= 1.5"},
+		{{"--omega-star", "1", "--rotations", "1"}, "--rotations = 1 is out of range: must be a whole number >= 2"},
+		{{"--omega-star", "1", "--rotations", "2.5"}, "--rotations = 2.5 is out of range: must be a whole number >= 2"},
 		{{"--omega-star", "1", "--radius", "2"}, "--radius = 2 is out of range: must be >= 3 (chords)"},
 		{{"--omega-star", "1", "--bogus", "2"}, "unknown option '--bogus'"},
 	};

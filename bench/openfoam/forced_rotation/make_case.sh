@@ -5,6 +5,8 @@
 #
 #   make_case.sh DIR --dim 2|3 --n N --omega-star W [--rotations R] [--radius RD] [--re RE]
 #
+# R (default 3) whole rotations: the first is the transient, the rest are measured.
+#
 # Units: chord L = 1 m, stream U = 1 m/s along +X, so t is in L/U and omega* = omega [rad/s].
 # The whole mesh (a cylinder of radius RD around Z, default 10 L) turns rigidly with the plate
 # (solidBody rotatingMotion), so the plate keeps its cells. The outer cylinder is a far field
@@ -32,7 +34,7 @@ done
 [ "$DIM" = 2 ] || [ "$DIM" = 3 ] || die "--dim = $DIM is out of range: must be 2 or 3"
 [[ "$N" =~ ^[0-9]+$ ]] && [ "$N" -ge 4 ] && [ $((N % 2)) -eq 0 ] || die "--n = $N is out of range: must be an even integer >= 4"
 awk -v w="$W" 'BEGIN { exit !(w + 0 > 0 && w + 0 <= 10) }' || die "--omega-star = '$W' is out of range: must be in (0, 10]"
-awk -v r="$ROT" 'BEGIN { exit !(r + 0 >= 1.5) }' || die "--rotations = $ROT is out of range: must be >= 1.5"
+[[ "$ROT" =~ ^[0-9]+$ ]] && [ "$ROT" -ge 2 ] || die "--rotations = $ROT is out of range: must be a whole number >= 2 (1 transient, the rest measured)"
 awk -v r="$RD" 'BEGIN { exit !(r + 0 >= 3) }' || die "--radius = $RD is out of range: must be >= 3 (chords)"
 awk -v r="$RE" 'BEGIN { exit !(r + 0 >= 100) }' || die "--re = $RE is out of range: must be >= 100"
 mkdir -p "$DIR"/system "$DIR"/constant "$DIR"/0.orig

@@ -18,7 +18,7 @@ val() { awk -v k="$1" '$1 == k { print $2 }' "$DIR/case.txt"; }
 W=$(val omega_star); ROT=$(val rotations)
 paste <(grep -v '^#' "$F" | tr -d '()') <(grep -v '^#' "$M" | tr -d '()') |
 awk -v w="$W" -v rot="$ROT" -v csv="$DIR/loads.csv.tmp" -v js="$DIR/summary.json.tmp" -v ph="$DIR/phase.csv.tmp" -v dim="$(val dim)" -v n="$(val n)" -v re="$(val re)" -v rd="$(val radius)" '
-BEGIN { pi = 3.14159265358979; T = 2 * pi / w; tA = T; tB = int(rot + 1e-9) * T; tprev = 0; print "t,cd,cl,cm,cs" > csv }
+BEGIN { pi = 3.14159265358979; T = 2 * pi / w; tA = T; tB = int(rot + 1e-9) * T; if (tB <= tA) { print "reduce_loads.sh: rotations = " rot " leaves no measured rotation (need >= 2)" > "/dev/stderr"; norot = 1; exit 1 } tprev = 0; print "t,cd,cl,cm,cs" > csv }
 {
 	for (c = 1; c <= 14; c++) if (c <= 4 || c == 14) if ($c !~ /^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$/) bad = 1
 	t = $1; cd = $2 / 0.5; cl = $3 / 0.5; cs = $4 / 0.5; cm = $14 / 0.5
@@ -36,7 +36,9 @@ BEGIN { pi = 3.14159265358979; T = 2 * pi / w; tA = T; tB = int(rot + 1e-9) * T;
 	tprev = t; steps++
 }
 END {
+	if (norot) exit 1
 	if (bad) { print "reduce_loads.sh: a non-number in the force history" > "/dev/stderr"; exit 1 }
+	if (sw <= 0) { print "reduce_loads.sh: no step inside the window (at least 2 rotations are needed)" > "/dev/stderr"; exit 1 }
 	if (tprev < tB - 0.02 * T) { printf "reduce_loads.sh: the run ended at t = %g, before the window end %g\n", tprev, tB > "/dev/stderr"; exit 1 }
 	print "alpha_deg,cd,cl,cm" > ph
 	for (j = 0; j < 12; j++) printf "%g,%.10g,%.10g,%.10g\n", 15 * j + 7.5, pd[j] / pw[j], pl[j] / pw[j], pm[j] / pw[j] > ph

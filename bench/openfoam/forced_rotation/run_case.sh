@@ -11,15 +11,18 @@ command -v pimpleFoam >/dev/null || { echo "run_case.sh: pimpleFoam is not on PA
 export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
 HERE=$(cd "$(dirname "$0")" && pwd)
 cd "$DIR"
-blockMesh > log.blockMesh 2>&1
-topoSet > log.topoSet 2>&1
-createBaffles -overwrite > log.createBaffles 2>&1   # rewrites 0/: the fields come from 0.orig
+# each utility logs to log.<name>; a failure names its log
+step() { local name=$1; shift; "$name" "$@" > "log.$name" 2>&1 || { echo "run_case.sh: $name failed, see $DIR/log.$name" >&2; exit 1; }; }
+step blockMesh
+step topoSet
+step createBaffles -overwrite   # rewrites 0/: the fields come from 0.orig
 rm -rf 0 && cp -r 0.orig 0
-checkMesh > log.checkMesh 2>&1 || { echo "run_case.sh: checkMesh failed, see $DIR/log.checkMesh" >&2; exit 1; }
+step checkMesh
 if [ "$NP" = 2 ]; then
-	decomposePar -force > log.decomposePar 2>&1
-	mpirun --allow-run-as-root --oversubscribe -np 2 pimpleFoam -parallel > log.pimpleFoam 2>&1
+	step decomposePar -force
+	mpirun --allow-run-as-root --oversubscribe -np 2 pimpleFoam -parallel > log.pimpleFoam 2>&1 ||
+		{ echo "run_case.sh: pimpleFoam failed, see $DIR/log.pimpleFoam" >&2; exit 1; }
 else
-	pimpleFoam > log.pimpleFoam 2>&1
+	step pimpleFoam
 fi
 "$HERE/reduce_loads.sh" .
