@@ -1,8 +1,11 @@
 // Coarse version of the forced-rotation validation (demos/fluid_cases/forced_rotation.cpp,
 // docs/validation/forced-rotation.md): a 2D flat plate spun about its span axis in a uniform
-// stream. Issue 3 acceptance 6: the cycle-mean moment coefficient is positive (driving) at
+// stream. Issue 3 acceptance 6 asks for a cycle-mean moment coefficient positive (driving) at
 // omega* = 0.4 and negative (damping) at 1.2, the seed's autorotation point being ~0.75
-// (Kakimpa et al. 2012 Sect. 4.2.1, after Iversen 1979).
+// (Kakimpa et al. 2012 Sect. 4.2.1, after Iversen 1979). This test pins the solver's behaviour at
+// L/10, where that holds; it is not the converged 2D flow: with refinement the 2D moment at 1.2
+// turns positive (L/48: +0.033), as in a body-fitted OpenFOAM reference (+0.06 to +0.08;
+// forced-rotation.md, "A body-fitted reference").
 #include "windborne/fluid/ibm.h"
 #include "windborne/fluid/les.h"
 #include "windborne/fluid/solver.h"
