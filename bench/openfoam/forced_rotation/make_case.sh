@@ -210,7 +210,7 @@ RAS { RASModel kOmegaSST; turbulence on; printCoeffs off; }
 END
 # inflow turbulence: I = 1 % (k = 1.5 (I U)^2), length scale 0.02 L (omega = sqrt(k) / (Cmu^0.25 l))
 K0=1.5e-4; OM0=1.118
-if [ "$DIM" = 3 ]; then SIDE="caps { type slip; }"; SIDEK="caps { type slip; }"; else SIDE="frontAndBack { type empty; }"; SIDEK="$SIDE"; fi
+if [ "$DIM" = 3 ]; then SIDE="caps { type slip; }"; else SIDE="frontAndBack { type empty; }"; fi
 cat > "$DIR/0.orig/U" <<END
 $(hdr U volVectorField)
 dimensions [0 1 -1 0 0 0 0];
@@ -221,46 +221,25 @@ boundaryField {
   $SIDE
 }
 END
-cat > "$DIR/0.orig/p" <<END
-$(hdr p volScalarField)
-dimensions [0 2 -2 0 0 0 0];
-internalField uniform 0;
+# a scalar field: name, dimensions, internal value, far-field and plate conditions
+scalarField() {
+	cat > "$DIR/0.orig/$1" <<END
+$(hdr "$1" volScalarField)
+dimensions $2;
+internalField uniform $3;
 boundaryField {
-  farfield { type freestreamPressure; freestreamValue uniform 0; }
-  plate { type zeroGradient; }
+  farfield { $4 }
+  plate { $5 }
   $SIDE
 }
 END
-cat > "$DIR/0.orig/k" <<END
-$(hdr k volScalarField)
-dimensions [0 2 -2 0 0 0 0];
-internalField uniform $K0;
-boundaryField {
-  farfield { type inletOutlet; inletValue uniform $K0; value uniform $K0; }
-  plate { type kqRWallFunction; value uniform $K0; }
-  $SIDEK
 }
-END
-cat > "$DIR/0.orig/omega" <<END
-$(hdr omega volScalarField)
-dimensions [0 0 -1 0 0 0 0];
-internalField uniform $OM0;
-boundaryField {
-  farfield { type inletOutlet; inletValue uniform $OM0; value uniform $OM0; }
-  plate { type omegaWallFunction; value uniform $OM0; }
-  $SIDEK
-}
-END
-cat > "$DIR/0.orig/nut" <<END
-$(hdr nut volScalarField)
-dimensions [0 2 -1 0 0 0 0];
-internalField uniform 0;
-boundaryField {
-  farfield { type calculated; value uniform 0; }
-  plate { type nutkWallFunction; value uniform 0; }
-  $SIDEK
-}
-END
+scalarField p "[0 2 -2 0 0 0 0]" 0 "type freestreamPressure; freestreamValue uniform 0;" "type zeroGradient;"
+scalarField k "[0 2 -2 0 0 0 0]" "$K0" "type inletOutlet; inletValue uniform $K0; value uniform $K0;" \
+	"type kqRWallFunction; value uniform $K0;"
+scalarField omega "[0 0 -1 0 0 0 0]" "$OM0" "type inletOutlet; inletValue uniform $OM0; value uniform $OM0;" \
+	"type omegaWallFunction; value uniform $OM0;"
+scalarField nut "[0 2 -1 0 0 0 0]" 0 "type calculated; value uniform 0;" "type nutkWallFunction; value uniform 0;"
 # the case's own record, read by reduce_loads.sh
 cat > "$DIR/case.txt" <<END
 dim $DIM
