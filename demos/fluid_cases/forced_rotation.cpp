@@ -511,6 +511,8 @@ std::vector<double> parseList(const std::string& text)
 			throw InputError("--omega-list entry '" + item + "' is out of range: must be a number > 0");
 		out.push_back(v);
 	}
+	if (out.empty())
+		throw InputError("--omega-list = '" + text + "' is out of range: must list at least one rate > 0 (e.g. 0.4,0.75,1.2)");
 	return out;
 }
 

@@ -138,6 +138,13 @@ TEST(FluidCli, BadInputIsAClearError)
 	r = runTool("wb_fluid", {"cavity", "--n", "16", "--dt", "1", "--steps", "2", "--out", dir.path()}, dir);
 	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("dt = 1 s is above the stability limit"), std::string::npos) << r.err;
+	// a sweep with no rate in its list, or a bad entry, runs nothing
+	r = runTool("wb_fluid", {"forced-rotation", "--sweep", "1", "--omega-list", "", "--out", dir.path()}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--omega-list = '' is out of range: must list at least one rate > 0"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {"forced-rotation", "--sweep", "1", "--omega-list", "0.4,x", "--out", dir.path()}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--omega-list entry 'x' is out of range: must be a number > 0"), std::string::npos) << r.err;
 	EXPECT_TRUE(dir.entries().empty() || readText(dir.file("summary.json")).empty());
 }
 
