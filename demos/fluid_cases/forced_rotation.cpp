@@ -566,36 +566,35 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	}
 	const std::vector<double> list =
 	    parseList(opts.extraString("omega-list", "0.1,0.25,0.4,0.55,0.7,0.85,1.0,1.2,1.5,2.0,2.5"));
-	std::vector<std::vector<double>> table, signedRows;
 	wb::fluid_cases::StepClock clock;
 	double cellSteps = 0.0;
 	long steps = 0;
-	std::size_t cells = 0;
-	RigSettings settings;  // the same for every run of the sweep
-	std::vector<double> ws, cds, cls, cms, cdr, clr, cmr, csm, csr;
+	std::vector<RotationResult> runs;
 	for (double w : list)
 	{
-		const RotationResult r = runOne(opts, w);
+		runs.push_back(runOne(opts, w));
+		const RotationResult& r = runs.back();
 		std::fprintf(stderr, "forced-rotation omega* = %.3f: CD %.3f CL %.3f CM %.4f (rms %.3f %.3f %.4f, CS mean %.2g rms %.2g), %ld steps, %.1f s\n",
 		             w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.csMean, r.csRms, r.steps, r.clock.wall());
-		// qs-models.md section 4 columns (s = sgn omega = +1 here)
-		table.push_back({w, r.cdMean, -r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms});
-		signedRows.push_back({w, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.csMean, r.csRms, r.cycles,
-		                      double(r.steps), r.cmStdErr});
-		ws.push_back(w);
-		cds.push_back(r.cdMean);
-		cls.push_back(r.clMean);
-		cms.push_back(r.cmMean);
-		cdr.push_back(r.cdRms);
-		clr.push_back(r.clRms);
-		cmr.push_back(r.cmRms);
-		csm.push_back(r.csMean);
-		csr.push_back(r.csRms);
 		clock.add(r.clock);
 		steps += r.steps;
-		cells = r.cells;
-		settings = r.settings;
 		cellSteps += double(r.cells) * double(r.steps);
+	}
+	// one figure of every run, in --omega-list order
+	const auto column = [&runs](double RotationResult::*figure)
+	{
+		std::vector<double> out;
+		for (const RotationResult& r : runs)
+			out.push_back(r.*figure);
+		return out;
+	};
+	std::vector<std::vector<double>> table, signedRows;
+	for (const RotationResult& r : runs)
+	{
+		// qs-models.md section 4 columns (s = sgn omega = +1 here)
+		table.push_back({r.omegaStar, r.cdMean, -r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms});
+		signedRows.push_back({r.omegaStar, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.csMean, r.csRms,
+		                      r.cycles, double(r.steps), r.cmStdErr});
 	}
 	writeCsv(opts.path("coefficients.csv"), {"omega_star", "CD_mean", "CL_mean", "CM_mean", "CD_rms", "CL_rms", "CM_rms"},
 	         table);
@@ -603,9 +602,12 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	         {"omega_star", "cd_mean", "cl_mean", "cm_mean", "cd_rms", "cl_rms", "cm_rms", "cs_mean", "cs_rms", "cycles", "steps",
 	          "cm_stderr"},
 	         signedRows);
+	const std::vector<double> ws = column(&RotationResult::omegaStar), cms = column(&RotationResult::cmMean);
 	ic::plotHistory(opts.path("forced_rotation_means.png"), "forced rotation: cycle means (signed, omega > 0)", ws,
-	                {cds, cls, cms}, {"C_D mean", "C_L mean", "C_M mean"}, "omega* = omega L / U");
-	ic::plotHistory(opts.path("forced_rotation_rms.png"), "forced rotation: cycle rms", ws, {cdr, clr, cmr},
+	                {column(&RotationResult::cdMean), column(&RotationResult::clMean), cms},
+	                {"C_D mean", "C_L mean", "C_M mean"}, "omega* = omega L / U");
+	ic::plotHistory(opts.path("forced_rotation_rms.png"), "forced rotation: cycle rms", ws,
+	                {column(&RotationResult::cdRms), column(&RotationResult::clRms), column(&RotationResult::cmRms)},
 	                {"C_D rms", "C_L rms", "C_M rms"}, "omega* = omega L / U");
 	// the zero of the mean moment, by linear interpolation between the first sign change
 	double zero = std::nan("");
@@ -615,20 +617,24 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 			zero = ws[k - 1] + (ws[k] - ws[k - 1]) * cms[k - 1] / (cms[k - 1] - cms[k]);
 			break;
 		}
-	result.set("cells", double(cells));
+	// cells and settings are the same for every run of the sweep (never empty: parseList refuses that)
+	result.set("cells", double(runs.back().cells));
 	result.set("steps", double(steps));
 	wb::fluid_cases::reportCost(result, clock.wall(), clock.cpu(), cellSteps);
 	// the driver's ns_per_cell_step uses cells * steps of the last run; this is the sweep's own
 	result.set("sweep_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * clock.wall() / cellSteps : std::nan(""));
 	result.set("cm_zero_omega_star", zero);
-	settings.report(result);
+	runs.back().settings.report(result);
 	std::string arr = "[";
 	const auto num = wb::fluid_cases::FluidCaseResult::formatNumber;
-	for (std::size_t k = 0; k < ws.size(); ++k)
-		arr += std::string(k ? ", " : "") + "{\"omega_star\": " + num(ws[k]) + ", \"cd_mean\": " + num(cds[k]) +
-		       ", \"cl_mean\": " + num(cls[k]) + ", \"cm_mean\": " + num(cms[k]) + ", \"cd_rms\": " + num(cdr[k]) +
-		       ", \"cl_rms\": " + num(clr[k]) + ", \"cm_rms\": " + num(cmr[k]) + ", \"cs_mean\": " + num(csm[k]) +
-		       ", \"cs_rms\": " + num(csr[k]) + "}";
+	for (std::size_t k = 0; k < runs.size(); ++k)
+	{
+		const RotationResult& r = runs[k];
+		arr += std::string(k ? ", " : "") + "{\"omega_star\": " + num(r.omegaStar) + ", \"cd_mean\": " + num(r.cdMean) +
+		       ", \"cl_mean\": " + num(r.clMean) + ", \"cm_mean\": " + num(r.cmMean) + ", \"cd_rms\": " + num(r.cdRms) +
+		       ", \"cl_rms\": " + num(r.clRms) + ", \"cm_rms\": " + num(r.cmRms) + ", \"cs_mean\": " + num(r.csMean) +
+		       ", \"cs_rms\": " + num(r.csRms) + "}";
+	}
 	result.setRaw("sweep", arr + "]");
 }
 
