@@ -323,21 +323,17 @@ TEST(FluidCli, ZShiftMovesOnlyThePlateWithTips)
 	EXPECT_GT(std::fabs(t5.rows[39][3] - t0.rows[39][3]), 1e-2 * std::fabs(t0.rows[39][3]));  // C_M
 	// side force: none while plate and grid are mirror images about the plate's mid-span; the
 	// shifted plate has lost that symmetry
-	double cs0 = 0.0, cs5 = 0.0;
+	// (and the summary's cs_mean and cs_rms are those of the column: 40 equal steps, all in the window)
+	double cs0 = 0.0, cs5 = 0.0, sum = 0.0, sq = 0.0;
 	for (std::size_t k = 0; k < 40; ++k)
 	{
 		cs0 = std::max(cs0, std::fabs(t0.rows[k][4]));
 		cs5 = std::max(cs5, std::fabs(t5.rows[k][4]));
-	}
-	EXPECT_LT(cs0, 1e-10);
-	EXPECT_GT(cs5, 1e-6);
-	// the summary's cs_mean and cs_rms are those of the column (40 equal steps, all in the window)
-	double sum = 0.0, sq = 0.0;
-	for (std::size_t k = 0; k < 40; ++k)
-	{
 		sum += t5.rows[k][4];
 		sq += t5.rows[k][4] * t5.rows[k][4];
 	}
+	EXPECT_LT(cs0, 1e-10);
+	EXPECT_GT(cs5, 1e-6);
 	const std::string js5 = readText(dir.file("t5/summary.json"));
 	EXPECT_NEAR(jsonNumber(js5, "cs_mean"), sum / 40.0, 1e-9 * cs5);
 	EXPECT_NEAR(jsonNumber(js5, "cs_rms"), std::sqrt(sq / 40.0), 1e-9 * cs5);

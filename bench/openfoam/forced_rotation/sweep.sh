@@ -30,20 +30,15 @@ for w in "${WS[@]}"; do
 	"$HERE/run_case.sh" "$d" --np "$NP" > /dev/null
 done
 num() { awk -v k="\"$1\":" '$1 == k { v = $2; sub(/,$/, "", v); print v }' "$2"; }
-{
-	echo "omega_star,CD_mean,CL_mean,CM_mean,CD_rms,CL_rms,CM_rms"
-	for w in "${WS[@]}"; do
-		s="$OUT/w$w/summary.json"
-		echo "$w,$(num cd_mean "$s"),$(awk -v c="$(num cl_mean "$s")" 'BEGIN { printf "%.10g", -c }'),$(num cm_mean "$s"),$(num cd_rms "$s"),$(num cl_rms "$s"),$(num cm_rms "$s")"
-	done
-} > "$OUT/coefficients.csv.tmp"
-{
-	echo "omega_star,cd_mean,cl_mean,cm_mean,cd_rms,cl_rms,cm_rms,cs_mean,cs_rms"
-	for w in "${WS[@]}"; do
-		s="$OUT/w$w/summary.json"
-		echo "$w,$(num cd_mean "$s"),$(num cl_mean "$s"),$(num cm_mean "$s"),$(num cd_rms "$s"),$(num cl_rms "$s"),$(num cm_rms "$s"),$(num cs_mean "$s"),$(num cs_rms "$s")"
-	done
-} > "$OUT/sweep_signed.csv.tmp"
+echo "omega_star,CD_mean,CL_mean,CM_mean,CD_rms,CL_rms,CM_rms" > "$OUT/coefficients.csv.tmp"
+echo "omega_star,cd_mean,cl_mean,cm_mean,cd_rms,cl_rms,cm_rms,cs_mean,cs_rms" > "$OUT/sweep_signed.csv.tmp"
+for w in "${WS[@]}"; do
+	s="$OUT/w$w/summary.json"
+	cd=$(num cd_mean "$s"); cl=$(num cl_mean "$s"); cm=$(num cm_mean "$s")
+	rms="$(num cd_rms "$s"),$(num cl_rms "$s"),$(num cm_rms "$s")"
+	echo "$w,$cd,$(awk -v c="$cl" 'BEGIN { printf "%.10g", -c }'),$cm,$rms" >> "$OUT/coefficients.csv.tmp"
+	echo "$w,$cd,$cl,$cm,$rms,$(num cs_mean "$s"),$(num cs_rms "$s")" >> "$OUT/sweep_signed.csv.tmp"
+done
 mv "$OUT/coefficients.csv.tmp" "$OUT/coefficients.csv"
 mv "$OUT/sweep_signed.csv.tmp" "$OUT/sweep_signed.csv"
 cat "$OUT/coefficients.csv"
