@@ -54,9 +54,6 @@ BEGIN {
 }')"
 
 hdr() { echo "FoamFile { version 2.0; format ascii; class ${2:-dictionary}; object $1; }"; }
-S=0.5
-# outer points at the angles of the inner square's corners and mid-sides (radius RD)
-C45="$(awk -v r="$RD" 'BEGIN { printf "%.10g", r * cos(3.14159265358979 / 4) }')"
 
 if [ "$DIM" = 3 ]; then
 	ZLIST="-$ZE -0.5 0.5 $ZE"
@@ -67,11 +64,13 @@ else
 	ZCELLS="1"
 	ZGRADE="1"
 fi
-awk -v s="$S" -v c="$C45" -v r="$RD" -v n="$N" -v m="$M" -v gr="$GRAD_R" \
+awk -v r="$RD" -v n="$N" -v m="$M" -v gr="$GRAD_R" \
     -v zlist="$ZLIST" -v zcells="$ZCELLS" -v zgrade="$ZGRADE" -v dim="$DIM" -v hdr="$(hdr blockMeshDict)" '
 BEGIN {
 	nz = split(zlist, Z, " "); split(zcells, ZC, " "); split(zgrade, ZG, " ")
-	# in-plane points: 0..5 inner (corners and mid-sides), 6..11 outer at the same angles
+	# in-plane points: 0..5 on the inner square of half-side s (corners and mid-sides), 6..11 on
+	# the far-field circle of radius r at the same angles
+	s = 0.5; c = r * cos(3.14159265358979 / 4)
 	px[0] = -s; py[0] = -s; px[1] = s; py[1] = -s; px[2] = s; py[2] = 0; px[3] = s; py[3] = s; px[4] = -s; py[4] = s; px[5] = -s; py[5] = 0
 	px[6] = -c; py[6] = -c; px[7] = c; py[7] = -c; px[8] = r; py[8] = 0; px[9] = c; py[9] = c; px[10] = -c; py[10] = c; px[11] = -r; py[11] = 0
 	np = 12
