@@ -2,15 +2,19 @@
 // rate in a uniform stream, the seed's forced-rotation procedure (Kakimpa et al. 2012 Sect. 4.2.1,
 // Figs 6-7). wb_fluid free-rotation (end of this file): the same plate free to turn about that axis.
 //
-//   wb_fluid forced-rotation [--omega-star 0.75] [--dim 2|3] [--n 24] [--re 1e5]
+//   wb_fluid forced-rotation [--omega-star 0.75] [--dim 2|3] [--n 24|12] [--re 1e5]
 //                            [--thickness 0.0254] [--cycles 2] [--transient 1]
-//                            [--les vreman|wale|none] [--advection central|quick] [--retraction 0]
+//                            [--les vreman|wale|none] [--advection quick|central] [--retraction 0.3]
 //                            [--kernel roma|peskin|hat] [--iterations 3] [--forcing-passes 1]
-//                            [--upstream 6|4] [--length 20|12] [--height 12|8] [--width 6] [--span 1]
+//                            [--upstream 6|3] [--length 20|9] [--height 12|6] [--width 4] [--span 1]
 //                            [--ti 0] [--tl 0.5] [--z-shift 0]
 //                            [--sweep 1 [--omega-list 0.1,0.25,...]] [--fft measure|estimate]
 //                            [--phase-bins 12] [--checkpoint-every K] [--restart FILE] --out DIR
 //
+// Defaults (2D|3D) are the configuration of the recorded runs since session 6: QUICK advection and
+// an edge retraction of 0.3 cells, which a body-fitted reference showed to be the closer of the
+// tried numerics (docs/validation/forced-rotation.md, sessions 8-9; --advection central --retraction
+// 0 gives sessions 1-5's set-up), and in 3D L/12 in a 9 L x 6 L x 4 L box.
 // L = 1 m chord, U = 1 m/s, omega = omega* U / L > 0 (counter-clockwise about +Z). In 3D the span
 // is W = --span L (default 1: the square plate; at most --width). --span equal to --width makes
 // the plate span the whole box with periodic Z faces: the infinite strip, the 3D version of the
@@ -56,10 +60,12 @@ namespace {
 
 const double kPi = 3.14159265358979323846;
 
-// The rig's plate and inflow settings (--span, --ti, --tl, --z-shift) that a restart must share and
-// every summary reports
+// The rig's plate, inflow and advection settings (--span, --ti, --tl, --z-shift, --retraction,
+// --advection) that a restart must share and every summary reports
 struct RigSettings
 {
+	double retraction = 0.3;    // edge retraction of the plate's markers (cells)
+	bool quick = true;          // QUICK advection (else central)
 	double span = 1.0;          // W / L of the plate (1 in 2D)
 	bool spanPeriodic = false;  // 3D: the plate spans the periodic Z period (no tips)
 	double ti = 0.0;            // inflow turbulence intensity (-)
@@ -69,7 +75,9 @@ struct RigSettings
 	double zShift = 0.0;
 	std::vector<std::pair<std::string, double>> checkpointSettings() const
 	{
-		return {{"--span ", span}, {"--ti ", ti}, {"--tl ", tl}, {"--z-shift ", zShift}};
+		return {{"--span ", span},           {"--ti ", ti},
+		        {"--tl ", tl},               {"--z-shift ", zShift},
+		        {"--retraction ", retraction}, {"--advection (1 quick, 0 central) ", quick ? 1.0 : 0.0}};
 	}
 	void report(wb::fluid_cases::FluidCaseResult& result) const
 	{
@@ -77,6 +85,8 @@ struct RigSettings
 		result.set("span_periodic", spanPeriodic ? 1.0 : 0.0);
 		result.set("inflow_intensity", ti);
 		result.set("z_shift_cells", zShift);
+		result.set("retraction_cells", retraction);
+		result.set("advection", std::string(quick ? "quick" : "central"));
 	}
 };
 
@@ -228,7 +238,7 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	if (dim != 2 && dim != 3)
 		throw InputError("--dim = " + std::to_string(dim) + " is out of range: must be 2 or 3");
 	rig->dim = dim;
-	const int n = opts.n > 0 ? opts.n : (dim == 2 ? 24 : 10);
+	const int n = opts.n > 0 ? opts.n : (dim == 2 ? 24 : 12);
 	const double re = opts.re > 0.0 ? opts.re : 1e5;
 	const double L = rig->L, U = rig->U;
 	const double thickness = opts.extraDouble("thickness", 0.0254) * L;
@@ -236,10 +246,10 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	SolverDef def;
 	def.grid.dim = dim;
 	// box: x in [-upstream, length - upstream] L, y in [-height/2, height/2] L, z in [-width/2, width/2] L
-	const double up = ic::positiveOption(opts, "upstream", dim == 2 ? 6.0 : 4.0);
-	const double down = ic::positiveOption(opts, "length", dim == 2 ? 20.0 : 12.0) - up;
-	const double half = 0.5 * ic::positiveOption(opts, "height", dim == 2 ? 12.0 : 8.0);
-	const double halfZ = 0.5 * ic::positiveOption(opts, "width", 6.0);
+	const double up = ic::positiveOption(opts, "upstream", dim == 2 ? 6.0 : 3.0);
+	const double down = ic::positiveOption(opts, "length", dim == 2 ? 20.0 : 9.0) - up;
+	const double half = 0.5 * ic::positiveOption(opts, "height", dim == 2 ? 12.0 : 6.0);
+	const double halfZ = 0.5 * ic::positiveOption(opts, "width", 4.0);
 	if (!(down > 1.0))
 		throw InputError("--length must exceed --upstream + 1 (the plate and its near wake)");
 	def.grid.lx = (up + down) * L;
@@ -277,7 +287,7 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	rig->turbulence = ic::attachInflowTurbulence(def, opts, U, L, n, 0.0);
 	rig->set.ti = rig->turbulence ? rig->turbulence->def().intensity : 0.0;
 	rig->set.tl = rig->turbulence ? rig->turbulence->def().length_scale / L : 0.0;
-	ic::lesTunnelSettings(def, opts, U, L, re);
+	rig->set.quick = ic::lesTunnelSettings(def, opts, U, L, re, "quick") == "quick";
 	rig->solver = std::make_unique<Solver>(def);
 	ic::attachLesFromOptions(*rig->solver, opts);
 	ic::uniformStart(*rig->solver, U);
@@ -287,8 +297,9 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	BodyDef body;
 	body.name = "plate";
 	body.shape.kind = ShapeKind::Plate;
-	// edge retraction in cells (docs/models/ibm.md section 2); 0 in the recorded sweep
-	body.shape.retraction = opts.extraDouble("retraction", 0.0) * L / n;
+	// edge retraction in cells (docs/models/ibm.md section 2; 0 in sessions 1-5's 2D sweep)
+	rig->set.retraction = opts.extraDouble("retraction", 0.3);  // range checked by the body (bodies.cpp)
+	body.shape.retraction = rig->set.retraction * L / n;
 	// a span-periodic sheet is the period plus both retractions, so that its markers (cell-centred
 	// subdivisions of the retracted span) are evenly spaced across the periodic Z faces
 	const double W = rig->set.span * L + (rig->set.spanPeriodic ? 2.0 * body.shape.retraction : 0.0);
@@ -644,8 +655,8 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 // (W = L in 3D, unit depth in 2D). Each step uses the angular velocity set after the previous
 // one (explicit coupling, stable while the fluid's added inertia, about pi rho L^4 W / 128, stays
 // well below I). A heavy plate started at --omega-star W0 moves towards the rate where the
-// forced-rotation mean moment crosses zero (2D L/12, I* = 2: it ends within 0.50-0.72 of a forced
-// zero at 0.66, docs/validation/forced-rotation.md), with an oscillation at twice the rotation
+// forced-rotation mean moment crosses zero (2D L/12, I* = 2, --advection central --retraction 0:
+// it ends within 0.50-0.72 of a forced zero at 0.66, docs/validation/forced-rotation.md), with an oscillation at twice the rotation
 // frequency whose size falls as I* grows; a light one (the default) may stall and swing instead.
 // --checkpoint-every K and --restart FILE work as in forced-rotation (same options and --threads;
 // a restart with another --omega-star, --inertia, --t-end or --t-avg is refused).

@@ -48,14 +48,15 @@ inline wb::fluid::IbmParams ibmParamsFromOptions(const FluidCaseOptions& opts)
 }
 
 // the fluid settings of the LES tunnel cases (plate, forced-rotation): nu = U L / Re, rho = 1,
-// --threads, --advection central|quick (returned, for the summary)
+// --threads, --advection central|quick (default: the case's defaultAdvection; returned, for the
+// summary)
 inline std::string lesTunnelSettings(wb::fluid::SolverDef& def, const FluidCaseOptions& opts, double U, double L,
-                                     double re)
+                                     double re, const std::string& defaultAdvection)
 {
 	def.nu = U * L / re;
 	def.rho = 1.0;
 	def.threads = opts.threads;
-	numerics::applyOptions(def, opts);
+	numerics::applyOptions(def, opts, defaultAdvection);
 	return def.advection == wb::fluid::Advection::Quick ? "quick" : "central";
 }
 

@@ -1,5 +1,6 @@
 // wb_fluid: the numerics options every case shares, parsed in one place (the clock is step_clock.h).
-//   --advection central|quick   convective scheme (default central)
+//   --advection central|quick   convective scheme (default central, or the case's own default: the
+//                               rotating-plate cases use quick, docs/validation/forced-rotation.md)
 //   --fft measure|estimate      FFTW planning (default measure: fastest plans, chosen by timing, so
 //                               two fresh runs may differ at round-off; estimate: the same plans
 //                               every run, for bit-for-bit comparisons of fresh runs)
@@ -16,11 +17,13 @@
 
 namespace wb::fluid_cases::numerics {
 
-// sets def.advection, def.fft_measure and def.forcing_passes from --advection, --fft and
-// --forcing-passes (the range is checked by the Solver)
-inline void applyOptions(wb::fluid::SolverDef& def, const FluidCaseOptions& opts)
+// sets def.advection, def.fft_measure and def.forcing_passes from --advection (default
+// defaultAdvection, "central" or "quick"), --fft and --forcing-passes (the range is checked by the
+// Solver)
+inline void applyOptions(wb::fluid::SolverDef& def, const FluidCaseOptions& opts,
+                         const std::string& defaultAdvection = "central")
 {
-	const std::string adv = opts.extraChoice("advection", "central", {"central", "quick"});
+	const std::string adv = opts.extraChoice("advection", defaultAdvection, {"central", "quick"});
 	def.advection = adv == "quick" ? wb::fluid::Advection::Quick : wb::fluid::Advection::Central;
 	def.fft_measure = opts.extraChoice("fft", "measure", {"measure", "estimate"}) == "measure";
 	def.forcing_passes = opts.extraInt("forcing-passes", def.forcing_passes);

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -49,6 +50,12 @@ std::vector<double> jsonArray(const std::string& json, const std::string& key)
 	}
 	return out;
 }
+
+// the figures of a 3D forced-rotation run the acceptance tests read
+struct Json3dRotation
+{
+	double cd = 0.0, cl = 0.0, cm = 0.0, csRms = 0.0, cells = 0.0;
+};
 
 // a followed by b (command lines: the common options, then a run's own)
 std::vector<std::string> concat(std::vector<std::string> a, const std::vector<std::string>& b)
@@ -353,6 +360,83 @@ TEST(FluidCli, ZShiftMovesOnlyThePlateWithTips)
 	EXPECT_NE(r.err.find("--z-shift applies to --dim 3 only"), std::string::npos) << r.err;
 }
 
+// The rotation rig's numerics defaults (QUICK, 0.3-cell edge retraction; 3D: L/12 in a
+// 9 L x 6 L x 4 L box, docs/validation/forced-rotation.md) are what its summary reports; --advection
+// reaches the solver, and a restart with another advection or retraction is refused by name.
+TEST(FluidCli, ForcedRotationNumericsDefaultsAreRecorded)
+{
+	TempDir dir("wb_fluid_fr_num");
+	std::vector<std::string> common = smallRotation("30");
+	common.erase(common.begin() + 11, common.begin() + 13);  // drop "--retraction 0.3": the default
+	ASSERT_EQ(std::count(common.begin(), common.end(), std::string("--retraction")), 0);
+	const std::vector<std::string> d2 = concat(common, {"--dim", "2"});
+	auto r = runTool("wb_fluid", concat(d2, {"--checkpoint-every", "20", "--out", dir.file("q")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const std::string js = readText(dir.file("q/summary.json"));
+	EXPECT_NE(js.find("\"advection\": \"quick\""), std::string::npos) << js;
+	EXPECT_EQ(jsonNumber(js, "retraction_cells"), 0.3);
+	r = runTool("wb_fluid", concat(d2, {"--advection", "central", "--out", dir.file("c")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_NE(readText(dir.file("c/summary.json")).find("\"advection\": \"central\""), std::string::npos);
+	// the scheme changes the flow: after 0.3 L/U the drag differs by far more than round-off
+	const auto fq = readCsv(dir.file("q/forces.csv")), fc = readCsv(dir.file("c/forces.csv"));
+	ASSERT_EQ(fq.rows.size(), 30u);
+	ASSERT_EQ(fc.rows.size(), 30u);
+	EXPECT_GT(std::fabs(fq.rows[29][1] - fc.rows[29][1]), 1e-6);
+	r = runTool("wb_fluid", concat(d2, {"--advection", "central", "--restart", dir.file("q/checkpoint.bin"), "--out", dir.file("x")}), dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("was written with --advection (1 quick, 0 central) 1, this run has 0"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", concat(d2, {"--retraction", "0", "--restart", dir.file("q/checkpoint.bin"), "--out", dir.file("y")}), dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("was written with --retraction 0.3, this run has 0"), std::string::npos) << r.err;
+	// 3D defaults: 108 x 72 x 48 cells (one step is enough to read the grid)
+	r = runTool("wb_fluid", {"forced-rotation", "--dim", "3", "--steps", "1", "--dt", "0.01", "--transient", "0",
+		"--threads", "1", "--fft", "estimate", "--out", dir.file("d3")}, dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_EQ(jsonNumber(readText(dir.file("d3/summary.json")), "cells"), 108.0 * 72.0 * 48.0);
+}
+
+// The 3D half of issue 3 acceptance 6 at a coarse grid: the square plate with the rig's defaults
+// (QUICK, 0.3-cell retraction, 9 L x 6 L x 4 L box) at L/10, 1 transient + 1 measured rotation,
+// FFTW_ESTIMATE plans and one thread (deterministic for a build). Measured (session 9): C_M = +0.0079
+// at omega* 0.4 and -0.104 at 1.2, C_L -0.21 and -0.42, C_D 0.82 and 0.97; at L/12 with two
+// rotations +0.0081 and -0.109, at L/16 +0.0046 and -0.102 (docs/validation/forced-rotation.md).
+// The 0.4 margin is small against the moment's rms (0.11), so a change of the solver's numerics
+// can flip it: read the docs page before adjusting. Not the converged answer either: a body-fitted
+// OpenFOAM reference on the same plate gives +0.038 and -0.054.
+static Json3dRotation run3dRotation(const std::string& omegaStar)
+{
+	TempDir dir("wb_fluid_fr3d");
+	const auto r = runTool("wb_fluid", {"forced-rotation", "--dim", "3", "--n", "10", "--omega-star", omegaStar,
+		"--cycles", "1", "--threads", "1", "--fft", "estimate", "--out", dir.path()}, dir);
+	EXPECT_EQ(r.exitCode, 0) << r.err;
+	const std::string js = readText(dir.file("summary.json"));
+	return {jsonNumber(js, "cd_mean"), jsonNumber(js, "cl_mean"), jsonNumber(js, "cm_mean"), jsonNumber(js, "cs_rms"),
+	        jsonNumber(js, "cells")};
+}
+
+TEST(FluidCli, ForcedRotation3dSquarePlateDrivesAtOmegaStar04)
+{
+	const Json3dRotation m = run3dRotation("0.4");
+	EXPECT_EQ(m.cells, 90.0 * 60.0 * 40.0);
+	EXPECT_GT(m.cm, 0.0);
+	EXPECT_LT(m.cm, 0.05);  // driving, and of the reference's size (+0.038) at most
+	EXPECT_GT(m.cd, 0.6);
+	EXPECT_LT(m.cd, 1.4);
+	// the plate sits symmetrically in Z and the inflow is uniform: no side force beyond round-off
+	EXPECT_LT(m.csRms, 1e-10);
+}
+
+TEST(FluidCli, ForcedRotation3dSquarePlateBrakesAtOmegaStar12)
+{
+	const Json3dRotation m = run3dRotation("1.2");
+	EXPECT_LT(m.cm, -0.03);
+	EXPECT_LT(m.cl, -0.1);  // Magnus-sense mean lift for a counter-clockwise spin in a +X wind
+	EXPECT_GT(m.cd, 0.6);
+	EXPECT_LT(m.cd, 1.6);
+	EXPECT_LT(m.csRms, 1e-10);
+}
+
 // --ti: synthetic inflow turbulence in the rotation rig. It reaches the plate and breaks the
 // strip's uniformity along Z (the loads leave the 2D ones), it is a pure function of (x, t), so a
 // restart is still bit for bit, and a restart with another intensity is refused by name.
@@ -391,10 +475,10 @@ TEST(FluidCli, ForcedRotationInflowTurbulence)
 	EXPECT_NE(r.err.find("--ti = -0.1 is out of range: must be in [0, 1]"), std::string::npos) << r.err;
 }
 
-// free rotation about the span axis (fluid-benchmarks.md C.6), 2D L/12 in a 10 L x 6 L box where
-// the forced-rotation mean moment crosses zero at omega* = 0.66 (C_M +0.022 at 0.3, +0.007 at 0.6,
-// -0.010 at 0.75, -0.031 at 0.9; measured with wb_fluid forced-rotation --sweep 1 in the same
-// box): a heavy plate (I* = 2) started below the zero speeds up, one started above slows down,
+// free rotation about the span axis (fluid-benchmarks.md C.6), 2D L/12 in a 10 L x 6 L box with
+// central advection and no edge retraction (sessions 1-5's numerics), where the forced-rotation
+// mean moment crosses zero at omega* = 0.66 (C_M +0.022 at 0.3, +0.007 at 0.6, -0.010 at 0.75,
+// -0.031 at 0.9; measured with wb_fluid forced-rotation --sweep 1 in the same box): a heavy plate (I* = 2) started below the zero speeds up, one started above slows down,
 // and both keep turning the same way. The summary's angular-momentum balance is exact by
 // construction: I* d omega* / dt* = C_M / 2 per step.
 TEST(FluidCli, FreeRotationMovesTowardsTheForcedZero)
@@ -403,8 +487,8 @@ TEST(FluidCli, FreeRotationMovesTowardsTheForcedZero)
 	{
 		TempDir dir("wb_fluid_free");
 		const auto r = runTool("wb_fluid", {"free-rotation", "--dim", "2", "--n", "12", "--omega-star", w0, "--inertia", "2",
-			"--t-end", "60", "--t-avg", "20", "--upstream", "3", "--length", "10", "--height", "6", "--threads", "1",
-			"--out", dir.path()}, dir);
+			"--t-end", "60", "--t-avg", "20", "--upstream", "3", "--length", "10", "--height", "6", "--advection", "central",
+			"--retraction", "0", "--threads", "1", "--out", dir.path()}, dir);
 		ASSERT_EQ(r.exitCode, 0) << r.err;
 		js = readText(dir.file("summary.json"));
 		const auto csv = readCsv(dir.file("rotation.csv"));
