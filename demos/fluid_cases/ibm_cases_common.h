@@ -57,7 +57,7 @@ inline std::string lesTunnelSettings(wb::fluid::SolverDef& def, const FluidCaseO
 	def.rho = 1.0;
 	def.threads = opts.threads;
 	numerics::applyOptions(def, opts, defaultAdvection);
-	return def.advection == wb::fluid::Advection::Quick ? "quick" : "central";
+	return numerics::advectionName(def);
 }
 
 // --les vreman|wale|none (default vreman) attached to the solver; returns the definition used

@@ -29,6 +29,12 @@ inline void applyOptions(wb::fluid::SolverDef& def, const FluidCaseOptions& opts
 	def.forcing_passes = opts.extraInt("forcing-passes", def.forcing_passes);
 }
 
+// the scheme's option value ("central" or "quick"), as every case's summary reports it
+inline std::string advectionName(const wb::fluid::SolverDef& def)
+{
+	return def.advection == wb::fluid::Advection::Quick ? "quick" : "central";
+}
+
 }  // namespace wb::fluid_cases::numerics
 
 #endif

@@ -90,6 +90,7 @@ TEST(FluidCli, TaylorGreen2dSummary)
 	EXPECT_LT(jsonNumber(js, "error_l2"), 5e-4);
 	EXPECT_GT(jsonNumber(js, "error_l2"), 0.0);
 	EXPECT_NE(js.find("\"case\": \"taylor-green\""), std::string::npos);
+	EXPECT_NE(js.find("\"advection\": \"central\""), std::string::npos) << js;  // the solver's default
 }
 
 TEST(FluidCli, TaylorGreen3dEnergyHistory)
