@@ -11,10 +11,10 @@
 //                            [--sweep 1 [--omega-list 0.1,0.25,...]] [--fft measure|estimate]
 //                            [--phase-bins 12] [--checkpoint-every K] [--restart FILE] --out DIR
 //
-// Defaults (2D|3D) are the configuration of the recorded runs since session 6: QUICK advection and
-// an edge retraction of 0.3 cells, which a body-fitted reference showed to be the closer of the
-// tried numerics (docs/validation/forced-rotation.md, sessions 8-9; --advection central --retraction
-// 0 gives sessions 1-5's set-up), and in 3D L/12 in a 9 L x 6 L x 4 L box.
+// Defaults (2D|3D, since session 9): QUICK advection, the closer of the two schemes to a body-fitted
+// reference (docs/validation/forced-rotation.md, "QUICK as the rig's default"), and a 0.3-cell edge
+// retraction (--advection central --retraction 0 gives sessions 1-8's numerics); in 3D L/12 in the
+// 9 L x 6 L x 4 L box of the 3D runs since session 2.
 // L = 1 m chord, U = 1 m/s, omega = omega* U / L > 0 (counter-clockwise about +Z). In 3D the span
 // is W = --span L (default 1: the square plate; at most --width). --span equal to --width makes
 // the plate span the whole box with periodic Z faces: the infinite strip, the 3D version of the
@@ -297,7 +297,7 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	BodyDef body;
 	body.name = "plate";
 	body.shape.kind = ShapeKind::Plate;
-	// edge retraction in cells (docs/models/ibm.md section 2; 0 in sessions 1-5's 2D sweep)
+	// edge retraction in cells (docs/models/ibm.md section 2; the default was 0 until session 9)
 	rig->set.retraction = opts.extraDouble("retraction", 0.3);  // range checked by the body (bodies.cpp)
 	body.shape.retraction = rig->set.retraction * L / n;
 	// a span-periodic sheet is the period plus both retractions, so that its markers (cell-centred
@@ -656,8 +656,9 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 // one (explicit coupling, stable while the fluid's added inertia, about pi rho L^4 W / 128, stays
 // well below I). A heavy plate started at --omega-star W0 moves towards the rate where the
 // forced-rotation mean moment crosses zero (2D L/12, I* = 2, --advection central --retraction 0:
-// it ends within 0.50-0.72 of a forced zero at 0.66, docs/validation/forced-rotation.md), with an oscillation at twice the rotation
-// frequency whose size falls as I* grows; a light one (the default) may stall and swing instead.
+// it ends within 0.50-0.72 of a forced zero at 0.66, docs/validation/forced-rotation.md), with an
+// oscillation at twice the rotation frequency whose size falls as I* grows; a light one (the
+// default) may stall and swing instead.
 // --checkpoint-every K and --restart FILE work as in forced-rotation (same options and --threads;
 // a restart with another --omega-star, --inertia, --t-end or --t-avg is refused).
 WB_FLUID_CASE(runFreeRotation, "free-rotation",
