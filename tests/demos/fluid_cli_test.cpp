@@ -52,7 +52,7 @@ std::vector<double> jsonArray(const std::string& json, const std::string& key)
 }
 
 // the figures of a 3D forced-rotation run the acceptance tests read
-struct Json3dRotation
+struct Rotation3dFigures
 {
 	double cd = 0.0, cl = 0.0, cm = 0.0, csRms = 0.0, cells = 0.0;
 };
@@ -405,7 +405,7 @@ TEST(FluidCli, ForcedRotationNumericsDefaultsAreRecorded)
 // The 0.4 margin is small against the moment's rms (0.11), so a change of the solver's numerics
 // can flip it: read the docs page before adjusting. Not the converged answer either: a body-fitted
 // OpenFOAM reference on the same plate gives +0.038 and -0.054.
-static Json3dRotation run3dRotation(const std::string& omegaStar)
+static Rotation3dFigures run3dRotation(const std::string& omegaStar)
 {
 	TempDir dir("wb_fluid_fr3d");
 	const auto r = runTool("wb_fluid", {"forced-rotation", "--dim", "3", "--n", "10", "--omega-star", omegaStar,
@@ -418,7 +418,7 @@ static Json3dRotation run3dRotation(const std::string& omegaStar)
 
 TEST(FluidCli, ForcedRotation3dSquarePlateDrivesAtOmegaStar04)
 {
-	const Json3dRotation m = run3dRotation("0.4");
+	const Rotation3dFigures m = run3dRotation("0.4");
 	EXPECT_EQ(m.cells, 90.0 * 60.0 * 40.0);
 	EXPECT_GT(m.cm, 0.0);
 	EXPECT_LT(m.cm, 0.05);  // driving, and of the reference's size (+0.038) at most
@@ -430,7 +430,7 @@ TEST(FluidCli, ForcedRotation3dSquarePlateDrivesAtOmegaStar04)
 
 TEST(FluidCli, ForcedRotation3dSquarePlateBrakesAtOmegaStar12)
 {
-	const Json3dRotation m = run3dRotation("1.2");
+	const Rotation3dFigures m = run3dRotation("1.2");
 	EXPECT_LT(m.cm, -0.03);
 	EXPECT_LT(m.cl, -0.1);  // Magnus-sense mean lift for a counter-clockwise spin in a +X wind
 	EXPECT_GT(m.cd, 0.6);
