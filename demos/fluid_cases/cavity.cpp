@@ -96,7 +96,7 @@ WB_FLUID_CASE(runCavity, "cavity",
 	writeCsv(opts.path("v_centerline.csv"), {"x", "v"}, vrows);
 
 	const int table = ghia::tableIndex(re);
-	result.set("advection", numerics::advectionName(d));
+	result.set("advection", numerics::advectionName(d.advection));
 	result.set("re", re);
 	result.set("n", double(n));
 	result.set("cells", double(g.cells()));

@@ -173,7 +173,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 	result.set("cd_max", cdMax);
 	result.set("cl_max", clMax);
 	result.set("cycles_averaged", up.size() >= 2 ? double(up.size() - 1) : 0.0);
-	result.set("advection", wb::fluid_cases::numerics::advectionName(def));
+	result.set("advection", wb::fluid_cases::numerics::advectionName(def.advection));
 	result.set("re", re);
 	result.set("d_over_dx", double(n));
 	result.set("confined", confined ? "schaefer-turek-2d-2" : "unconfined");

@@ -65,7 +65,7 @@ const double kPi = 3.14159265358979323846;
 struct RigSettings
 {
 	double retraction = 0.3;    // edge retraction of the plate's markers (cells)
-	bool quick = true;          // QUICK advection (else central)
+	Advection advection = Advection::Quick;  // the convective scheme (SolverDef::advection)
 	double span = 1.0;          // W / L of the plate (1 in 2D)
 	bool spanPeriodic = false;  // 3D: the plate spans the periodic Z period (no tips)
 	double ti = 0.0;            // inflow turbulence intensity (-)
@@ -77,7 +77,7 @@ struct RigSettings
 	{
 		return {{"--span ", span},           {"--ti ", ti},
 		        {"--tl ", tl},               {"--z-shift ", zShift},
-		        {"--retraction ", retraction}, {"--advection (1 quick, 0 central) ", quick ? 1.0 : 0.0}};
+		        {"--retraction ", retraction}, {"--advection (1 quick, 0 central) ", advection == Advection::Quick ? 1.0 : 0.0}};
 	}
 	void report(wb::fluid_cases::FluidCaseResult& result) const
 	{
@@ -86,7 +86,7 @@ struct RigSettings
 		result.set("inflow_intensity", ti);
 		result.set("z_shift_cells", zShift);
 		result.set("retraction_cells", retraction);
-		result.set("advection", std::string(quick ? "quick" : "central"));
+		result.set("advection", wb::fluid_cases::numerics::advectionName(advection));
 	}
 };
 
@@ -287,7 +287,8 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	rig->turbulence = ic::attachInflowTurbulence(def, opts, U, L, n, 0.0);
 	rig->set.ti = rig->turbulence ? rig->turbulence->def().intensity : 0.0;
 	rig->set.tl = rig->turbulence ? rig->turbulence->def().length_scale / L : 0.0;
-	rig->set.quick = ic::lesTunnelSettings(def, opts, U, L, re, "quick") == "quick";
+	ic::lesTunnelSettings(def, opts, U, L, re, "quick");
+	rig->set.advection = def.advection;
 	rig->solver = std::make_unique<Solver>(def);
 	ic::attachLesFromOptions(*rig->solver, opts);
 	ic::uniformStart(*rig->solver, U);

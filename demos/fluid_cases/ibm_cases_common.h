@@ -57,7 +57,7 @@ inline std::string lesTunnelSettings(wb::fluid::SolverDef& def, const FluidCaseO
 	def.rho = 1.0;
 	def.threads = opts.threads;
 	numerics::applyOptions(def, opts, defaultAdvection);
-	return numerics::advectionName(def);
+	return numerics::advectionName(def.advection);
 }
 
 // --les vreman|wale|none (default vreman) attached to the solver; returns the definition used

@@ -30,9 +30,9 @@ inline void applyOptions(wb::fluid::SolverDef& def, const FluidCaseOptions& opts
 }
 
 // the scheme's option value ("central" or "quick"), as every case's summary reports it
-inline std::string advectionName(const wb::fluid::SolverDef& def)
+inline std::string advectionName(wb::fluid::Advection advection)
 {
-	return def.advection == wb::fluid::Advection::Quick ? "quick" : "central";
+	return advection == wb::fluid::Advection::Quick ? "quick" : "central";
 }
 
 }  // namespace wb::fluid_cases::numerics

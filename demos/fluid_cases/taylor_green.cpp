@@ -94,7 +94,7 @@ WB_FLUID_CASE(runTaylorGreen, "taylor-green",
 		if (dim == 3 && steps % sampleEvery == 0)
 			sample();
 	}
-	result.set("advection", numerics::advectionName(d));
+	result.set("advection", numerics::advectionName(d.advection));
 	result.set("dim", double(dim));
 	result.set("n", double(n));
 	result.set("re", re);
