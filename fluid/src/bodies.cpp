@@ -93,11 +93,12 @@ void rectangleMarkers(std::vector<Marker>& out, const Eigen::Vector3d& c, const 
 	const int n1 = divisions(e1.norm(), spacing);
 	const int n2 = divisions(e2.norm(), spacing);
 	const double area = e1.norm() * e2.norm() / (n1 * n2);
+	const Eigen::Vector3d n = e1.cross(e2).normalized();
 	for (int i = 0; i < n1; ++i)
 		for (int j = 0; j < n2; ++j)
 		{
 			const Eigen::Vector3d r = c + ((i + 0.5) / n1 - 0.5) * e1 + ((j + 0.5) / n2 - 0.5) * e2;
-			out.push_back({r, area * h});
+			out.push_back({r, area * h, n});
 		}
 }
 
@@ -108,8 +109,10 @@ void segmentMarkers(std::vector<Marker>& out, const Eigen::Vector3d& c, const Ei
 {
 	const int n = divisions(e.norm(), spacing);
 	const double len = e.norm() / n;
+	// the in-plane normal of a 2D segment
+	const Eigen::Vector3d normal = Eigen::Vector3d(-e.y(), e.x(), 0.0).normalized();
 	for (int i = 0; i < n; ++i)
-		out.push_back({c + ((i + 0.5) / n - 0.5) * e, len * h});
+		out.push_back({c + ((i + 0.5) / n - 0.5) * e, len * h, normal});
 }
 
 void boxMarkers(std::vector<Marker>& out, const Eigen::Vector3d& full, int dim, double spacing, double h)
@@ -195,7 +198,8 @@ std::vector<Marker> generateMarkers(const ShapeDef& shape, int dim, double spaci
 		for (int i = 0; i < n; ++i)
 		{
 			const double a = 2.0 * kPi * (i + 0.5) / n;
-			out.push_back({Eigen::Vector3d(r * std::cos(a), r * std::sin(a), 0.0), len * h});
+			const Eigen::Vector3d radial(std::cos(a), std::sin(a), 0.0);
+			out.push_back({r * radial, len * h, radial});
 		}
 		break;
 	}
@@ -211,7 +215,8 @@ std::vector<Marker> generateMarkers(const ShapeDef& shape, int dim, double spaci
 			const double z = 1.0 - (2.0 * i + 1.0) / n;
 			const double rho = std::sqrt(std::max(0.0, 1.0 - z * z));
 			const double a = golden * i;
-			out.push_back({r * Eigen::Vector3d(rho * std::cos(a), rho * std::sin(a), z), area / n * h});
+			const Eigen::Vector3d radial(rho * std::cos(a), rho * std::sin(a), z);
+			out.push_back({r * radial, area / n * h, radial});
 		}
 		break;
 	}

@@ -340,8 +340,9 @@ void ImmersedBoundary::force(const std::array<ComponentView, 3>& comps, double t
 		// the body at the stage time (constant velocities within the step)
 		const RigidState s = advanceRigid(b.state, V_mean_WG, tStage - m_stepTime);
 		const std::size_t n = b.markers.size();
-		std::vector<Eigen::Vector3d> x(n), ub(n), du(n);
+		std::vector<Eigen::Vector3d> x(n), ub(n), du(n), nrm(n);
 		const Eigen::Vector3d vRel = s.v_WB - V_WG;
+		const bool slipWall = b.def.shape.wall == WallCondition::Slip;
 		for (std::size_t l = 0; l < n; ++l)
 		{
 			const Eigen::Vector3d r = s.R_WB * b.markers[l].r_B;
@@ -349,6 +350,7 @@ void ImmersedBoundary::force(const std::array<ComponentView, 3>& comps, double t
 			ub[l] = vRel + s.w_WB.cross(r);
 			if (m_dim == 2)
 				ub[l].z() = 0.0;
+			nrm[l] = s.R_WB * b.markers[l].n_B;
 		}
 		double slipFirst = 0.0;
 		for (int it = 0; it < m_params.iterations; ++it)
@@ -359,6 +361,9 @@ void ImmersedBoundary::force(const std::array<ComponentView, 3>& comps, double t
 			for (long l = 0; l < static_cast<long>(n); ++l)
 			{
 				du[l] = ub[l] - interpolate(comps, x[l]);
+				// a slip wall forces the normal component only
+				if (slipWall)
+					du[l] = nrm[l] * nrm[l].dot(du[l]);
 				slipMax = std::max(slipMax, du[l].norm());
 			}
 			if (it == 0)
@@ -376,7 +381,12 @@ void ImmersedBoundary::force(const std::array<ComponentView, 3>& comps, double t
 		}
 		double slipLast = 0.0;
 		for (std::size_t l = 0; l < n; ++l)
-			slipLast = std::max(slipLast, (ub[l] - interpolate(comps, x[l])).norm());
+		{
+			Eigen::Vector3d d = ub[l] - interpolate(comps, x[l]);
+			if (slipWall)
+				d = nrm[l] * nrm[l].dot(d);
+			slipLast = std::max(slipLast, d.norm());
+		}
 		b.loads.slipBefore = slipFirst;
 		b.loads.slipAfter = slipLast;
 	}
@@ -438,7 +448,13 @@ double ImmersedBoundary::slip(int id, const std::array<ComponentView, 3>& comps,
 		Eigen::Vector3d ub = b.state.v_WB - V_WG + b.state.w_WB.cross(r);
 		if (m_dim == 2)
 			ub.z() = 0.0;
-		worst = std::max(worst, (ub - interpolate(comps, b.state.p_GB + r)).norm());
+		Eigen::Vector3d d = ub - interpolate(comps, b.state.p_GB + r);
+		if (b.def.shape.wall == WallCondition::Slip)
+		{
+			const Eigen::Vector3d n_W = b.state.R_WB * m.n_B;
+			d = n_W * n_W.dot(d);
+		}
+		worst = std::max(worst, d.norm());
 	}
 	return worst;
 }
@@ -495,6 +511,7 @@ std::vector<double> ImmersedBoundary::saveState() const
 		putVec(out, b.def.shape.size);
 		out.push_back(b.def.shape.radius);
 		out.push_back(b.def.shape.retraction);
+		out.push_back(b.def.shape.wall == WallCondition::Slip ? 1.0 : 0.0);
 		putState(out, b.state);
 		out.push_back(b.stateTime);
 		putVec(out, b.pendingDv);
@@ -530,6 +547,7 @@ void ImmersedBoundary::loadState(const std::vector<double>& in)
 		b.def.shape.size = getVec(in, k);
 		b.def.shape.radius = in.at(k++);
 		b.def.shape.retraction = in.at(k++);
+		b.def.shape.wall = in.at(k++) != 0.0 ? WallCondition::Slip : WallCondition::NoSlip;
 		b.state = getState(in, k);
 		b.def.state = b.state;
 		b.stateTime = in.at(k++);

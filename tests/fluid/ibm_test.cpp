@@ -167,6 +167,49 @@ TEST(Markers, SurfaceAreasAndPlacement)
 	EXPECT_EQ(mst.size(), 20u);
 }
 
+// every marker carries the unit normal of the surface it sits on: radial on spheres and circles,
+// the sheet normal (body y) on a zero-thickness plate, the face normal on a box, whose markers
+// then lie on the face that normal points to
+TEST(Markers, NormalsAreUnitAndNormalToTheirSurface)
+{
+	const double h = 0.05;
+	ShapeDef sphere;
+	sphere.kind = ShapeKind::Sphere;
+	sphere.radius = 0.4;
+	for (const Marker& m : generateMarkers(sphere, 3, h, h))
+		EXPECT_NEAR((m.n_B - m.r_B / 0.4).norm(), 0.0, 1e-12);
+	ShapeDef circle;
+	circle.kind = ShapeKind::Circle;
+	circle.radius = 0.5;
+	for (const Marker& m : generateMarkers(circle, 2, h, h))
+		EXPECT_NEAR((m.n_B - m.r_B / 0.5).norm(), 0.0, 1e-12);
+	ShapeDef plate;
+	plate.size = Eigen::Vector3d(1.0, 0.0, 0.5);
+	for (int dim : {2, 3})
+		for (const Marker& m : generateMarkers(plate, dim, h, h))
+			EXPECT_NEAR(std::fabs(m.n_B.y()), 1.0, 1e-15);
+	ShapeDef box;
+	box.kind = ShapeKind::Box;
+	box.size = Eigen::Vector3d(0.6, 0.4, 0.3);
+	for (int dim : {2, 3})
+	{
+		std::size_t count[3] = {0, 0, 0};
+		for (const Marker& m : generateMarkers(box, dim, h, h))
+		{
+			EXPECT_NEAR(m.n_B.norm(), 1.0, 1e-15);
+			int axis = 0;
+			m.n_B.cwiseAbs().maxCoeff(&axis);
+			EXPECT_NEAR(std::fabs(m.n_B[axis]), 1.0, 1e-15);
+			EXPECT_NEAR(std::fabs(m.r_B[axis]), 0.5 * box.size[axis], 1e-12);
+			++count[axis];
+		}
+		// 2D: the four edges of the 0.6 x 0.4 rectangle; 3D: the six faces
+		EXPECT_EQ(count[0], dim == 2 ? 2u * 8u : 2u * 8u * 6u);
+		EXPECT_EQ(count[1], dim == 2 ? 2u * 12u : 2u * 12u * 6u);
+		EXPECT_EQ(count[2], dim == 2 ? 0u : 2u * 12u * 8u);
+	}
+}
+
 TEST(Markers, BadShapesAreRejected)
 {
 	ShapeDef s;
@@ -368,12 +411,69 @@ TEST(Forcing, BodyOutsideTheDomainIsRejected)
 }
 
 // checkpoint data round trip restores states and loads exactly
+// WallCondition::Slip forces the normal velocity only. A zero-thickness plate gliding along its
+// own plane through still air (or held in a wind along it) meets no normal defect: no forcing, no
+// load, the field untouched. Moving along its normal it is forced exactly as a no-slip plate,
+// since then the whole defect is normal. In a wind at 45 degrees only the normal half of the
+// defect is removed: the tangential velocity at the markers is left as it was.
+TEST(Forcing, SlipWallForcesTheNormalComponentOnly)
+{
+	auto run = [](WallCondition wall, const Eigen::Vector3d& wind, const Eigen::Vector3d& v_WB, Box& box)
+	{
+		for (int c = 0; c < 3; ++c)
+			for (double& x : box.comp[c])
+				x = wind[c];
+		ImmersedBoundary ibm = box.ibm();
+		BodyDef def;
+		def.shape.size = Eigen::Vector3d(0.5, 0.0, 0.5);  // chord along x, normal along y
+		def.shape.wall = wall;
+		def.state.p_GB = Eigen::Vector3d(0.75, 0.75, 0.75);
+		def.state.v_WB = v_WB;
+		const int id = ibm.addBody(def);
+		ibm.beginStep(0.0, 0.01);
+		ibm.force(box.views, 0.01, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+		ibm.endStep(Eigen::Vector3d::Zero());
+		return std::make_pair(ibm.loads(id), ibm.markers(id).size());
+	};
+	Box box(3, 24, 24, 24, 1.0 / 16.0);
+	// gliding edgewise at 1 m/s through still air
+	auto [glide, nMarkers] = run(WallCondition::Slip, Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 0.0, 0.0), box);
+	ASSERT_GT(nMarkers, 0u);
+	EXPECT_EQ(glide.F_W.norm(), 0.0);
+	EXPECT_EQ(glide.slipBefore, 0.0);
+	for (int c = 0; c < 3; ++c)
+		for (double x : box.comp[c])
+			ASSERT_EQ(x, 0.0);
+	const auto glideNoSlip = run(WallCondition::NoSlip, Eigen::Vector3d::Zero(), Eigen::Vector3d(1.0, 0.0, 0.0), box).first;
+	EXPECT_LT(glideNoSlip.F_W.x(), -1e-3);  // no-slip drags the air along
+
+	// moving along its normal: the same forcing with either condition
+	const auto nSlip = run(WallCondition::Slip, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 1.0, 0.0), box).first;
+	const auto nNoSlip = run(WallCondition::NoSlip, Eigen::Vector3d::Zero(), Eigen::Vector3d(0.0, 1.0, 0.0), box).first;
+	EXPECT_LT(nSlip.F_W.y(), 0.0);
+	EXPECT_NEAR((nSlip.F_W - nNoSlip.F_W).norm(), 0.0, 1e-12 * nNoSlip.F_W.norm());
+
+	// a wind at 45 degrees: the slip plate removes the normal part and keeps the tangential one
+	const Eigen::Vector3d wind(std::sqrt(0.5), std::sqrt(0.5), 0.0);
+	const auto oblique = run(WallCondition::Slip, wind, Eigen::Vector3d::Zero(), box).first;
+	EXPECT_NEAR(oblique.slipBefore, std::sqrt(0.5), 1e-12);  // the normal part of the defect
+	EXPECT_LT(oblique.slipAfter, 0.5 * oblique.slipBefore);  // measured 0.41 (the worst marker, at a corner)
+	EXPECT_GT(oblique.F_W.y(), 0.0);
+	EXPECT_NEAR(oblique.F_W.x(), 0.0, 1e-12 * oblique.F_W.y());  // no tangential (friction) load
+	// at the plate centre the along-plate velocity is the wind's, the normal one is brought down
+	ImmersedBoundary probe = box.ibm();
+	const Eigen::Vector3d uc = probe.interpolate(box.views, Eigen::Vector3d(0.75, 0.75, 0.75));
+	EXPECT_NEAR(uc.x(), std::sqrt(0.5), 1e-12);
+	EXPECT_LT(std::fabs(uc.y()), 0.2 * std::sqrt(0.5)) << uc.y();
+}
+
 TEST(Forcing, SaveLoadStateRoundTrip)
 {
 	Box box(2, 32, 32, 1, 1.0 / 16.0);
 	ImmersedBoundary ibm = box.ibm();
 	BodyDef def;
 	def.shape.size = Eigen::Vector3d(0.8, 0.0, 1.0);
+	def.shape.wall = WallCondition::Slip;  // the wall condition is part of the saved shape
 	def.state.p_GB = Eigen::Vector3d(1.0, 1.0, 0.0);
 	def.state.w_WB = Eigen::Vector3d(0.0, 0.0, 0.7);
 	const int id = ibm.addBody(def);

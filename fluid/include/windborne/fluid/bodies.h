@@ -31,11 +31,27 @@ enum class ShapeKind
 	Circle
 };
 
-// one Lagrangian marker: body-frame position [m] and its volume weight Delta V_l [m^3; m^2 in 2D]
+// one Lagrangian marker: body-frame position [m], its volume weight Delta V_l [m^3; m^2 in 2D]
+// and the unit normal of the surface it sits on, in the body frame (its sign is not used)
 struct Marker
 {
 	Eigen::Vector3d r_B;
 	double volume;
+	Eigen::Vector3d n_B;
+};
+
+// What the markers impose on the fluid (docs/models/ibm.md section 2a).
+//   NoSlip  all velocity components equal the body's (the resolved boundary layer of low-Re
+//           flow; Uhlmann 2005).
+//   Slip    only the normal component (impermeable, free-slip): the body-normal velocity equals
+//           the body's and the tangential velocity is left to the flow. For high-Re bodies whose
+//           boundary layer is far below the cell size and whose loads are pressure loads (a sheet
+//           at Re ~ 1e5 with the separation fixed at its edges), where grid-scale no-slip forcing
+//           acts as a friction of order rho U^2 that the real, thin boundary layer does not have.
+enum class WallCondition
+{
+	NoSlip,
+	Slip
 };
 
 // The geometry of a rigid body. Defaults describe a 1 m square plate of zero thickness.
@@ -52,6 +68,8 @@ struct ShapeDef
 	// (chord and span shrink by twice the retraction). 0 <= retraction < half the smallest size
 	// (of the chord and span for a zero-thickness plate, of the thickness for a resolved one)
 	double retraction = 0.0;
+	// the condition the markers impose (see WallCondition)
+	WallCondition wall = WallCondition::NoSlip;
 };
 
 // Markers of a shape in the body frame. spacing [m] is the target marker spacing (about the

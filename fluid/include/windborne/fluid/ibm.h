@@ -86,8 +86,10 @@ struct BodyLoads
 	Eigen::Vector3d M_forcing_W = Eigen::Vector3d::Zero();
 	Eigen::Vector3d F_internal_W = Eigen::Vector3d::Zero(); // rigid internal-fluid part
 	Eigen::Vector3d M_internal_W = Eigen::Vector3d::Zero();
-	double slipBefore = 0.0;  // max |du| over markers, first iteration of the last stage [m/s]
-	double slipAfter = 0.0;   // max |U_body - I u*| after the last iteration of the last stage [m/s]
+	// max |du| over markers, first iteration of the last stage [m/s] (a slip wall's: normal part)
+	double slipBefore = 0.0;
+	// max |U_body - I u*| after the last iteration of the last stage [m/s] (ditto)
+	double slipAfter = 0.0;
 };
 
 // The set of immersed bodies on one uniform grid, and the forcing they apply.
@@ -134,7 +136,8 @@ public:
 	const BodyLoads& loads(int id) const;
 
 	// max over markers of |U_body - I u| for the given velocity field, with the body at its
-	// current state (e.g. after a step, to measure the slip left by the projection) [m/s]
+	// current state (e.g. after a step, to measure the slip left by the projection) [m/s]; for a
+	// WallCondition::Slip body the normal component only, the one its markers impose
 	double slip(int id, const std::array<ComponentView, 3>& comps, const Eigen::Vector3d& V_WG) const;
 
 	// interpolated velocity of the given field at a point in grid coordinates [m/s]
