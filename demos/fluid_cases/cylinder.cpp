@@ -2,6 +2,7 @@
 //
 //   wb_fluid cylinder [--n 24] [--re 100] [--t-end 120] [--length 25] [--height 20]
 //                     [--confined 1] [--iterations 3] [--retraction 0.3] [--kernel roma|peskin|hat]
+//                     [--wall no-slip|slip]
 //                     [--steps K] [--dt DT] --out DIR
 //
 // Unconfined (default): D = 1 m, U = 1 m/s, nu = U D / Re, box x in [-8, length - 8] D,
@@ -94,6 +95,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 	body.shape.kind = ShapeKind::Circle;
 	body.shape.radius = 0.5 * D;
 	body.shape.retraction = opts.extraDouble("retraction", 0.3) * dx;
+	body.shape.wall = ic::wallFromOptions(opts, WallCondition::NoSlip);
 	body.state.p_GB = centre;
 	const double spinUntil = confined ? 0.0 : 5.0 * D / U;
 	if (spinUntil > 0.0)
@@ -174,6 +176,7 @@ WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/
 	result.set("cl_max", clMax);
 	result.set("cycles_averaged", up.size() >= 2 ? double(up.size() - 1) : 0.0);
 	result.set("advection", wb::fluid_cases::numerics::advectionName(def.advection));
+	result.set("wall", ic::wallName(body.shape.wall));
 	result.set("re", re);
 	result.set("d_over_dx", double(n));
 	result.set("confined", confined ? "schaefer-turek-2d-2" : "unconfined");

@@ -60,12 +60,17 @@ namespace {
 
 const double kPi = 3.14159265358979323846;
 
+// the plate's wall condition unless --wall says otherwise (docs/validation/forced-rotation.md,
+// "The slip wall (session 10)")
+const WallCondition kRigWall = WallCondition::Slip;
+
 // The rig's plate, inflow and advection settings (--span, --ti, --tl, --z-shift, --retraction,
 // --advection) that a restart must share and every summary reports
 struct RigSettings
 {
 	double retraction = 0.3;    // edge retraction of the plate's markers (cells)
 	Advection advection = Advection::Quick;  // the convective scheme (SolverDef::advection)
+	WallCondition wall = kRigWall;           // what the plate's markers impose (--wall)
 	double span = 1.0;          // W / L of the plate (1 in 2D)
 	bool spanPeriodic = false;  // 3D: the plate spans the periodic Z period (no tips)
 	double ti = 0.0;            // inflow turbulence intensity (-)
@@ -77,7 +82,8 @@ struct RigSettings
 	{
 		return {{"--span ", span},           {"--ti ", ti},
 		        {"--tl ", tl},               {"--z-shift ", zShift},
-		        {"--retraction ", retraction}, {"--advection (1 quick, 0 central) ", advection == Advection::Quick ? 1.0 : 0.0}};
+		        {"--retraction ", retraction}, {"--advection (1 quick, 0 central) ", advection == Advection::Quick ? 1.0 : 0.0},
+		        {"--wall (1 slip, 0 no-slip) ", wall == WallCondition::Slip ? 1.0 : 0.0}};
 	}
 	void report(wb::fluid_cases::FluidCaseResult& result) const
 	{
@@ -87,6 +93,7 @@ struct RigSettings
 		result.set("z_shift_cells", zShift);
 		result.set("retraction_cells", retraction);
 		result.set("advection", wb::fluid_cases::numerics::advectionName(advection));
+		result.set("wall", ic::wallName(wall));
 	}
 };
 
@@ -301,6 +308,8 @@ std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts,
 	// edge retraction in cells (docs/models/ibm.md section 2; the default was 0 until session 9)
 	rig->set.retraction = opts.extraDouble("retraction", 0.3);  // range checked by the body (bodies.cpp)
 	body.shape.retraction = rig->set.retraction * L / n;
+	rig->set.wall = ic::wallFromOptions(opts, kRigWall);
+	body.shape.wall = rig->set.wall;
 	// a span-periodic sheet is the period plus both retractions, so that its markers (cell-centred
 	// subdivisions of the retracted span) are evenly spaced across the periodic Z faces
 	const double W = rig->set.span * L + (rig->set.spanPeriodic ? 2.0 * body.shape.retraction : 0.0);

@@ -4,7 +4,7 @@
 //   wb_fluid plate [--dim 3|2] [--n 12|16] [--re 1e5] [--t-end 30|40] [--t-avg 12|15]
 //                  [--thickness 0.0254] [--les vreman|wale|none] [--advection central|quick]
 //                  [--ti 0.01] [--tl 0.5] [--kick 0.1] [--retraction 0.3] [--iterations 3] [--spacing 1]
-//                  [--kernel roma|peskin|hat]
+//                  [--kernel roma|peskin|hat] [--wall no-slip|slip]
 //                  [--length 12|24] [--height 6|20] [--width 6] [--steps K] --out DIR
 // (defaults 3D|2D; the 3D defaults are the recorded run E of docs/validation/plate.md)
 //
@@ -74,6 +74,7 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	body.shape.size = Eigen::Vector3d(L, opts.extraDouble("thickness", 0.0254) * L, L);
 	// edge retraction in cells (docs/models/ibm.md section 2; the cylinder case uses the same 0.3)
 	body.shape.retraction = opts.extraDouble("retraction", 0.3) * L / n;
+	body.shape.wall = ic::wallFromOptions(opts, WallCondition::NoSlip);
 	// body y (the normal) along world +X: rotate by -90 degrees about +Z (chord along world Y)
 	body.state.R_WB = Eigen::AngleAxisd(-0.5 * 3.14159265358979323846, Eigen::Vector3d::UnitZ()).toRotationMatrix();
 	const int id = ibm.addBody(body);
@@ -154,6 +155,7 @@ WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e
 	result.set("inflow_intensity", ti);
 	result.set("retraction_cells", body.shape.retraction * n / L);
 	result.set("advection", adv);
+	result.set("wall", ic::wallName(body.shape.wall));
 	result.set("markers", double(ibm.markers(id).size()));
 	result.set("slip_after_forcing_max", slipMax);
 }

@@ -301,7 +301,8 @@ TEST(FluidCli, SpanPeriodicPlateIsTheTwoDimensionalStrip)
 // --z-shift: the plate moved along Z by a fraction of a cell. A tipless strip is uniform along Z and
 // its markers are spaced one cell apart, so the kernel's partition of unity makes it the same strip
 // at any shift: still the 2D loads, step by step. A plate with tips is not (the tips' sub-cell
-// position is what the option varies), and a restart must keep the shift.
+// position is what the option varies): a no-slip one then gets a side force, a slip one never does.
+// A restart must keep the shift.
 TEST(FluidCli, ZShiftMovesOnlyThePlateWithTips)
 {
 	TempDir dir("wb_fluid_zshift");
@@ -318,8 +319,8 @@ TEST(FluidCli, ZShiftMovesOnlyThePlateWithTips)
 	for (std::size_t k = 0; k < 40; ++k)
 		for (int j = 1; j < 4; ++j)
 			EXPECT_NEAR(fs.rows[k][j], f2.rows[k][j], 1e-9) << "step " << k + 1 << " column " << j;
-	// a plate with tips, unshifted and shifted by half a cell: the loads differ by percent
-	const std::vector<std::string> tips = concat(common, {"--dim", "3", "--width", "1", "--span", "0.5"});
+	// a no-slip plate with tips, unshifted and shifted by half a cell: the loads differ by percent
+	const std::vector<std::string> tips = concat(common, {"--dim", "3", "--width", "1", "--span", "0.5", "--wall", "no-slip"});
 	r = runTool("wb_fluid", concat(tips, {"--out", dir.file("t0")}), dir);
 	ASSERT_EQ(r.exitCode, 0) << r.err;
 	r = runTool("wb_fluid", concat(tips, {"--z-shift", "0.5", "--checkpoint-every", "20", "--out", dir.file("t5")}), dir);
@@ -345,6 +346,16 @@ TEST(FluidCli, ZShiftMovesOnlyThePlateWithTips)
 	const std::string js5 = readText(dir.file("t5/summary.json"));
 	EXPECT_NEAR(jsonNumber(js5, "cs_mean"), sum / 40.0, 1e-9 * cs5);
 	EXPECT_NEAR(jsonNumber(js5, "cs_rms"), std::sqrt(sq / 40.0), 1e-9 * cs5);
+	// a slip plate (the default) forces only its normal, which lies in the XY plane: no side force
+	// at any placement, exactly
+	r = runTool("wb_fluid", concat(common, {"--dim", "3", "--width", "1", "--span", "0.5", "--z-shift", "0.25",
+		"--out", dir.file("s25")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	const auto s25 = readCsv(dir.file("s25/forces.csv"));
+	ASSERT_EQ(s25.rows.size(), 40u);
+	for (std::size_t k = 0; k < 40; ++k)
+		EXPECT_EQ(s25.rows[k][4], 0.0) << "step " << k + 1;
+	EXPECT_GT(std::fabs(s25.rows[39][1]), 0.1);  // while the drag is not
 	r = runTool("wb_fluid", concat(tips, {"--z-shift", "0.25", "--restart", dir.file("t5/checkpoint.bin"),
 		"--out", dir.file("t6")}), dir);
 	EXPECT_EQ(r.exitCode, 2);
@@ -361,9 +372,10 @@ TEST(FluidCli, ZShiftMovesOnlyThePlateWithTips)
 	EXPECT_NE(r.err.find("--z-shift applies to --dim 3 only"), std::string::npos) << r.err;
 }
 
-// The rotation rig's numerics defaults (QUICK, 0.3-cell edge retraction; 3D: L/12 in a
+// The rotation rig's numerics defaults (QUICK, 0.3-cell edge retraction, slip wall; 3D: L/12 in a
 // 9 L x 6 L x 4 L box, docs/validation/forced-rotation.md) are what its summary reports; --advection
-// reaches the solver, and a restart with another advection or retraction is refused by name.
+// and --wall reach the solver, and a restart with another advection, retraction or wall is refused
+// by name.
 TEST(FluidCli, ForcedRotationNumericsDefaultsAreRecorded)
 {
 	TempDir dir("wb_fluid_fr_num");
@@ -390,6 +402,22 @@ TEST(FluidCli, ForcedRotationNumericsDefaultsAreRecorded)
 	r = runTool("wb_fluid", concat(d2, {"--retraction", "0", "--restart", dir.file("q/checkpoint.bin"), "--out", dir.file("y")}), dir);
 	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("was written with --retraction 0.3, this run has 0"), std::string::npos) << r.err;
+	// the wall condition: slip by default (session 10), --wall no-slip reaches the plate and
+	// changes the flow, a restart must keep it, and an unknown one is refused by name
+	EXPECT_NE(js.find("\"wall\": \"slip\""), std::string::npos) << js;
+	r = runTool("wb_fluid", concat(d2, {"--wall", "no-slip", "--out", dir.file("n")}), dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_NE(readText(dir.file("n/summary.json")).find("\"wall\": \"no-slip\""), std::string::npos);
+	const auto fn = readCsv(dir.file("n/forces.csv"));
+	ASSERT_EQ(fn.rows.size(), 30u);
+	EXPECT_GT(std::fabs(fq.rows[29][1] - fn.rows[29][1]), 1e-6);
+	r = runTool("wb_fluid", concat(d2, {"--wall", "no-slip", "--restart", dir.file("q/checkpoint.bin"), "--out", dir.file("z")}), dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("was written with --wall (1 slip, 0 no-slip) 1, this run has 0"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", concat(d2, {"--wall", "sticky", "--out", dir.file("w")}), dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--wall"), std::string::npos) << r.err;
+	EXPECT_NE(r.err.find("sticky"), std::string::npos) << r.err;
 	// 3D defaults: 108 x 72 x 48 cells (one step is enough to read the grid)
 	r = runTool("wb_fluid", {"forced-rotation", "--dim", "3", "--steps", "1", "--dt", "0.01", "--transient", "0",
 		"--threads", "1", "--fft", "estimate", "--out", dir.file("d3")}, dir);
@@ -398,13 +426,13 @@ TEST(FluidCli, ForcedRotationNumericsDefaultsAreRecorded)
 }
 
 // The 3D half of issue 3 acceptance 6 at a coarse grid: the square plate with the rig's defaults
-// (QUICK, 0.3-cell retraction, 9 L x 6 L x 4 L box) at L/10, 1 transient + 1 measured rotation,
-// FFTW_ESTIMATE plans and one thread (deterministic for a build). Measured (session 9): C_M = +0.0079
-// at omega* 0.4 and -0.104 at 1.2, C_L -0.21 and -0.42, C_D 0.82 and 0.97; at L/12 with two
-// rotations +0.0081 and -0.109, at L/16 +0.0046 and -0.102 (docs/validation/forced-rotation.md).
-// The 0.4 margin is small against the moment's rms (0.11), so a change of the solver's numerics
-// can flip it: read the docs page before adjusting. Not the converged answer either: a body-fitted
-// OpenFOAM reference on the same plate gives +0.038 and -0.054.
+// (QUICK, 0.3-cell retraction, slip wall, 9 L x 6 L x 4 L box) at L/10, 1 transient + 1 measured
+// rotation, FFTW_ESTIMATE plans and one thread (deterministic for a build). Measured (session 10):
+// C_M = +0.0334 at omega* 0.4 and -0.082 at 1.2, C_L -0.50 and -0.97, C_D 1.35 and 1.58; at L/12
+// with two rotations +0.0356 and -0.081 (docs/validation/forced-rotation.md, "The slip wall").
+// A body-fitted OpenFOAM k-omega SST reference on the same plate at L/12 gives C_M +0.038 and
+// -0.054, C_L -0.40 and -0.67, C_D 1.18 and 1.39. The no-slip plate of session 9 gave +0.0079 and
+// -0.104 here, with C_D 0.82 and 0.97: the bounds below tell the two wall conditions apart.
 static Rotation3dFigures run3dRotation(const std::string& omegaStar)
 {
 	TempDir dir("wb_fluid_fr3d");
@@ -420,22 +448,26 @@ TEST(FluidCli, ForcedRotation3dSquarePlateDrivesAtOmegaStar04)
 {
 	const Rotation3dFigures m = run3dRotation("0.4");
 	EXPECT_EQ(m.cells, 90.0 * 60.0 * 40.0);
-	EXPECT_GT(m.cm, 0.0);
-	EXPECT_LT(m.cm, 0.05);  // driving, and of the reference's size (+0.038) at most
-	EXPECT_GT(m.cd, 0.6);
-	EXPECT_LT(m.cd, 1.4);
-	// the plate sits symmetrically in Z and the inflow is uniform: no side force beyond round-off
-	EXPECT_LT(m.csRms, 1e-10);
+	EXPECT_GT(m.cm, 0.015);  // driving, of the reference's size (+0.038)
+	EXPECT_LT(m.cm, 0.06);
+	EXPECT_GT(m.cd, 1.0);
+	EXPECT_LT(m.cd, 1.8);
+	EXPECT_LT(m.cl, -0.2);  // Magnus-sense mean lift
+	EXPECT_GT(m.cl, -0.9);
+	// a slip sheet turning about Z is forced along its normal, in the XY plane: no side force
+	EXPECT_EQ(m.csRms, 0.0);
 }
 
 TEST(FluidCli, ForcedRotation3dSquarePlateBrakesAtOmegaStar12)
 {
 	const Rotation3dFigures m = run3dRotation("1.2");
 	EXPECT_LT(m.cm, -0.03);
-	EXPECT_LT(m.cl, -0.1);  // Magnus-sense mean lift for a counter-clockwise spin in a +X wind
-	EXPECT_GT(m.cd, 0.6);
-	EXPECT_LT(m.cd, 1.6);
-	EXPECT_LT(m.csRms, 1e-10);
+	EXPECT_GT(m.cm, -0.15);
+	EXPECT_LT(m.cl, -0.5);  // Magnus-sense mean lift for a counter-clockwise spin in a +X wind
+	EXPECT_GT(m.cl, -1.5);
+	EXPECT_GT(m.cd, 1.2);
+	EXPECT_LT(m.cd, 2.0);
+	EXPECT_EQ(m.csRms, 0.0);
 }
 
 // --ti: synthetic inflow turbulence in the rotation rig. It reaches the plate and breaks the
@@ -445,9 +477,12 @@ TEST(FluidCli, ForcedRotationInflowTurbulence)
 {
 	TempDir dir("wb_fluid_fr_ti");
 	const std::vector<std::string> common = smallRotation("60");
-	const auto r2 = runTool("wb_fluid", concat(common, {"--dim", "2", "--out", dir.file("d2")}), dir);
+	const auto r2 = runTool("wb_fluid", concat(common, {"--dim", "2", "--wall", "no-slip", "--out", dir.file("d2")}), dir);
 	ASSERT_EQ(r2.exitCode, 0) << r2.err;
-	const std::vector<std::string> strip = concat(common, {"--dim", "3", "--width", "0.5", "--span", "0.5", "--ti", "0.05"});
+	// a no-slip strip: its side force shows that the gusts are 3D (a slip sheet's load is normal to
+	// it, in the XY plane, whatever the flow); --ti must stay the last option (see "other" below)
+	const std::vector<std::string> strip =
+	    concat(common, {"--dim", "3", "--width", "0.5", "--span", "0.5", "--wall", "no-slip", "--ti", "0.05"});
 	auto r = runTool("wb_fluid", concat(strip, {"--checkpoint-every", "40", "--out", dir.file("a")}), dir);
 	ASSERT_EQ(r.exitCode, 0) << r.err;
 	const std::string js = readText(dir.file("a/summary.json"));
@@ -477,7 +512,7 @@ TEST(FluidCli, ForcedRotationInflowTurbulence)
 }
 
 // free rotation about the span axis (fluid-benchmarks.md C.6), 2D L/12 in a 10 L x 6 L box with
-// central advection and no edge retraction (sessions 1-5's numerics), where the forced-rotation
+// central advection, no edge retraction and a no-slip plate (sessions 1-5's numerics), where the forced-rotation
 // mean moment crosses zero at omega* = 0.66 (C_M +0.022 at 0.3, +0.007 at 0.6, -0.010 at 0.75,
 // -0.031 at 0.9; measured with wb_fluid forced-rotation --sweep 1 in the same box): a heavy plate (I* = 2) started below the zero speeds up, one started above slows down,
 // and both keep turning the same way. The summary's angular-momentum balance is exact by
@@ -489,7 +524,7 @@ TEST(FluidCli, FreeRotationMovesTowardsTheForcedZero)
 		TempDir dir("wb_fluid_free");
 		const auto r = runTool("wb_fluid", {"free-rotation", "--dim", "2", "--n", "12", "--omega-star", w0, "--inertia", "2",
 			"--t-end", "60", "--t-avg", "20", "--upstream", "3", "--length", "10", "--height", "6", "--advection", "central",
-			"--retraction", "0", "--threads", "1", "--out", dir.path()}, dir);
+			"--retraction", "0", "--wall", "no-slip", "--threads", "1", "--out", dir.path()}, dir);
 		ASSERT_EQ(r.exitCode, 0) << r.err;
 		js = readText(dir.file("summary.json"));
 		const auto csv = readCsv(dir.file("rotation.csv"));
