@@ -5,6 +5,7 @@
 //   wb_fluid forced-rotation [--omega-star 0.75] [--dim 2|3] [--n 24|12] [--re 1e5]
 //                            [--thickness 0.0254] [--cycles 2] [--transient 1]
 //                            [--les vreman|wale|none] [--advection quick|central] [--retraction 0.3]
+//                            [--wall slip|no-slip]
 //                            [--kernel roma|peskin|hat] [--iterations 3] [--forcing-passes 1]
 //                            [--upstream 6|3] [--length 20|9] [--height 12|6] [--width 4] [--span 1]
 //                            [--ti 0] [--tl 0.5] [--z-shift 0]
@@ -14,7 +15,9 @@
 // Defaults (2D|3D, since session 9): QUICK advection, the closer of the two schemes to a body-fitted
 // reference (docs/validation/forced-rotation.md, "QUICK as the rig's default"), and a 0.3-cell edge
 // retraction (--advection central --retraction 0 gives sessions 1-8's numerics); in 3D L/12 in the
-// 9 L x 6 L x 4 L box of the 3D runs since session 2.
+// 9 L x 6 L x 4 L box of the 3D runs since session 2. Since session 10 the plate is a slip wall
+// (bodies.h WallCondition: its markers impose the normal velocity only), which brings the moment to
+// the body-fitted reference's (same page, "The slip wall"); --wall no-slip gives sessions 1-9's plate.
 // L = 1 m chord, U = 1 m/s, omega = omega* U / L > 0 (counter-clockwise about +Z). In 3D the span
 // is W = --span L (default 1: the square plate; at most --width). --span equal to --width makes
 // the plate span the whole box with periodic Z faces: the infinite strip, the 3D version of the
@@ -665,7 +668,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 // (W = L in 3D, unit depth in 2D). Each step uses the angular velocity set after the previous
 // one (explicit coupling, stable while the fluid's added inertia, about pi rho L^4 W / 128, stays
 // well below I). A heavy plate started at --omega-star W0 moves towards the rate where the
-// forced-rotation mean moment crosses zero (2D L/12, I* = 2, --advection central --retraction 0:
+// forced-rotation mean moment crosses zero (2D L/12, I* = 2, --advection central --retraction 0 --wall no-slip:
 // it ends within 0.50-0.72 of a forced zero at 0.66, docs/validation/forced-rotation.md), with an
 // oscillation at twice the rotation frequency whose size falls as I* grows; a light one (the
 // default) may stall and swing instead.
