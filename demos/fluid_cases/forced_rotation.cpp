@@ -16,8 +16,9 @@
 // reference (docs/validation/forced-rotation.md, "QUICK as the rig's default"), and a 0.3-cell edge
 // retraction (--advection central --retraction 0 gives sessions 1-8's numerics); in 3D L/12 in the
 // 9 L x 6 L x 4 L box of the 3D runs since session 2. Since session 10 the plate is a slip wall
-// (bodies.h WallCondition: its markers impose the normal velocity only), which brings the moment to
-// the body-fitted reference's (same page, "The slip wall"); --wall no-slip gives sessions 1-9's plate.
+// (bodies.h WallCondition: its markers impose the normal velocity only), which brings the 3D moment
+// at omega* 0.4 and the 2D moment at L/24-L/48 to a body-fitted reference's (same page, "The slip
+// wall"); --wall no-slip gives sessions 1-9's plate.
 // L = 1 m chord, U = 1 m/s, omega = omega* U / L > 0 (counter-clockwise about +Z). In 3D the span
 // is W = --span L (default 1: the square plate; at most --width). --span equal to --width makes
 // the plate span the whole box with periodic Z faces: the infinite strip, the 3D version of the
@@ -68,7 +69,7 @@ const double kPi = 3.14159265358979323846;
 const WallCondition kRigWall = WallCondition::Slip;
 
 // The rig's plate, inflow and advection settings (--span, --ti, --tl, --z-shift, --retraction,
-// --advection) that a restart must share and every summary reports
+// --advection, --wall) that a restart must share and every summary reports
 struct RigSettings
 {
 	double retraction = 0.3;    // edge retraction of the plate's markers (cells)

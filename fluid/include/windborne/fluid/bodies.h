@@ -40,7 +40,7 @@ struct Marker
 	Eigen::Vector3d n_B;
 };
 
-// What the markers impose on the fluid (docs/models/ibm.md section 2a).
+// What the markers impose on the fluid (docs/models/ibm.md section 3, "Wall condition").
 //   NoSlip  all velocity components equal the body's (the resolved boundary layer of low-Re
 //           flow; Uhlmann 2005).
 //   Slip    only the normal component (impermeable, free-slip): the body-normal velocity equals
