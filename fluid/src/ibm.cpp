@@ -309,6 +309,15 @@ Eigen::Vector3d ImmersedBoundary::interpolate(const std::array<ComponentView, 3>
 	return u;
 }
 
+namespace {
+// the part of a marker's velocity defect d its wall imposes: all of it (no-slip), or its
+// component along the marker's world-frame normal n_W (slip)
+Eigen::Vector3d imposedDefect(WallCondition wall, const Eigen::Vector3d& n_W, const Eigen::Vector3d& d)
+{
+	return wall == WallCondition::Slip ? Eigen::Vector3d(n_W * n_W.dot(d)) : d;
+}
+}  // namespace
+
 void ImmersedBoundary::beginStep(double t, double dt)
 {
 	if (!std::isfinite(dt) || dt <= 0.0)
@@ -342,7 +351,7 @@ void ImmersedBoundary::force(const std::array<ComponentView, 3>& comps, double t
 		const std::size_t n = b.markers.size();
 		std::vector<Eigen::Vector3d> x(n), ub(n), du(n), nrm(n);
 		const Eigen::Vector3d vRel = s.v_WB - V_WG;
-		const bool slipWall = b.def.shape.wall == WallCondition::Slip;
+		const WallCondition wall = b.def.shape.wall;
 		for (std::size_t l = 0; l < n; ++l)
 		{
 			const Eigen::Vector3d r = s.R_WB * b.markers[l].r_B;
@@ -360,10 +369,7 @@ void ImmersedBoundary::force(const std::array<ComponentView, 3>& comps, double t
 #pragma omp parallel for reduction(max : slipMax) schedule(static)
 			for (long l = 0; l < static_cast<long>(n); ++l)
 			{
-				du[l] = ub[l] - interpolate(comps, x[l]);
-				// a slip wall forces the normal component only
-				if (slipWall)
-					du[l] = nrm[l] * nrm[l].dot(du[l]);
+				du[l] = imposedDefect(wall, nrm[l], ub[l] - interpolate(comps, x[l]));
 				slipMax = std::max(slipMax, du[l].norm());
 			}
 			if (it == 0)
@@ -381,12 +387,7 @@ void ImmersedBoundary::force(const std::array<ComponentView, 3>& comps, double t
 		}
 		double slipLast = 0.0;
 		for (std::size_t l = 0; l < n; ++l)
-		{
-			Eigen::Vector3d d = ub[l] - interpolate(comps, x[l]);
-			if (slipWall)
-				d = nrm[l] * nrm[l].dot(d);
-			slipLast = std::max(slipLast, d.norm());
-		}
+			slipLast = std::max(slipLast, imposedDefect(wall, nrm[l], ub[l] - interpolate(comps, x[l])).norm());
 		b.loads.slipBefore = slipFirst;
 		b.loads.slipAfter = slipLast;
 	}
@@ -448,13 +449,8 @@ double ImmersedBoundary::slip(int id, const std::array<ComponentView, 3>& comps,
 		Eigen::Vector3d ub = b.state.v_WB - V_WG + b.state.w_WB.cross(r);
 		if (m_dim == 2)
 			ub.z() = 0.0;
-		Eigen::Vector3d d = ub - interpolate(comps, b.state.p_GB + r);
-		if (b.def.shape.wall == WallCondition::Slip)
-		{
-			const Eigen::Vector3d n_W = b.state.R_WB * m.n_B;
-			d = n_W * n_W.dot(d);
-		}
-		worst = std::max(worst, d.norm());
+		const Eigen::Vector3d d = ub - interpolate(comps, b.state.p_GB + r);
+		worst = std::max(worst, imposedDefect(b.def.shape.wall, b.state.R_WB * m.n_B, d).norm());
 	}
 	return worst;
 }
