@@ -65,7 +65,7 @@ namespace {
 const double kPi = 3.14159265358979323846;
 
 // the plate's wall condition unless --wall says otherwise (docs/validation/forced-rotation.md,
-// "The slip wall (session 10)")
+// "The slip wall (sessions 10-11)")
 const WallCondition kRigWall = WallCondition::Slip;
 
 // The rig's plate, inflow and advection settings (--span, --ti, --tl, --z-shift, --retraction,

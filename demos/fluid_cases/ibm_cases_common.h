@@ -47,19 +47,18 @@ inline wb::fluid::IbmParams ibmParamsFromOptions(const FluidCaseOptions& opts)
 	return ip;
 }
 
-// --wall no-slip|slip: what a case's body markers impose (bodies.h WallCondition; default: the
-// case's own)
-inline wb::fluid::WallCondition wallFromOptions(const FluidCaseOptions& opts, wb::fluid::WallCondition byDefault)
-{
-	using wb::fluid::WallCondition;
-	const std::string name =
-	    opts.extraChoice("wall", byDefault == WallCondition::Slip ? "slip" : "no-slip", {"no-slip", "slip"});
-	return name == "slip" ? WallCondition::Slip : WallCondition::NoSlip;
-}
-
+// the --wall name of a wall condition (bodies.h WallCondition), as summaries report it
 inline std::string wallName(wb::fluid::WallCondition w)
 {
 	return w == wb::fluid::WallCondition::Slip ? "slip" : "no-slip";
+}
+
+// --wall no-slip|slip: what a case's body markers impose (default: the case's own)
+inline wb::fluid::WallCondition wallFromOptions(const FluidCaseOptions& opts, wb::fluid::WallCondition byDefault)
+{
+	using wb::fluid::WallCondition;
+	return opts.extraChoice("wall", wallName(byDefault), {"no-slip", "slip"}) == "slip" ? WallCondition::Slip
+	                                                                                    : WallCondition::NoSlip;
 }
 
 // the fluid settings of the LES tunnel cases (plate, forced-rotation): nu = U L / Re, rho = 1,
