@@ -57,8 +57,9 @@ inline std::string wallName(wb::fluid::WallCondition w)
 inline wb::fluid::WallCondition wallFromOptions(const FluidCaseOptions& opts, wb::fluid::WallCondition byDefault)
 {
 	using wb::fluid::WallCondition;
-	return opts.extraChoice("wall", wallName(byDefault), {"no-slip", "slip"}) == "slip" ? WallCondition::Slip
-	                                                                                    : WallCondition::NoSlip;
+	const std::string slip = wallName(WallCondition::Slip);
+	const std::string name = opts.extraChoice("wall", wallName(byDefault), {wallName(WallCondition::NoSlip), slip});
+	return name == slip ? WallCondition::Slip : WallCondition::NoSlip;
 }
 
 // the fluid settings of the LES tunnel cases (plate, forced-rotation): nu = U L / Re, rho = 1,
