@@ -3,6 +3,8 @@ file(GLOB WB_DEMO_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.
 add_library(windborne_demo_common ${WB_DEMO_COMMON})
 target_include_directories(windborne_demo_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(windborne_demo_common PUBLIC windborne::cfd ZLIB::ZLIB CLI11::CLI11)
+# toml++ is read in config_file.cpp only; no header of ours includes it
+target_link_libraries(windborne_demo_common PRIVATE tomlplusplus::tomlplusplus)
 
 # The version the tools print (--version) and record in their summaries: `git describe --always
 # --dirty`, refreshed at every build (the header changes only when the text does), or the project
