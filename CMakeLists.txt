@@ -26,6 +26,9 @@ option(WB_BUILD_BENCH "Build bench/" ${WB_TOP_LEVEL})
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(WindborneDeps)
 
+# The Python module (python/): on when pybind11 and the Python headers are found (WindborneDeps).
+option(WB_BUILD_PYTHON "Build the windborne Python module into build/python/" ${WB_PYTHON_FOUND})
+
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
 add_subdirectory(fluid)
@@ -33,6 +36,9 @@ add_subdirectory(plugin)
 add_subdirectory(cfd)
 if(WB_BUILD_DEMOS)
   add_subdirectory(demos)
+endif()
+if(WB_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 if(WB_BUILD_TESTS)
   enable_testing()

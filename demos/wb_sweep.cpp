@@ -216,16 +216,13 @@ int run(int argc, char** argv)
 	options.omit({"alpha0", "yaw"});  // alpha0 is swept; the sweep is planar-compatible (yaw 0)
 	visitFlightOptions(options, base);
 	std::string dir = "sweep";
-	long jobs = omp_get_max_threads();
 	options.group("Sweep", "");
 	options.text({"out", "", "DIR", "", "output directory, created if missing"}, dir);
-	options.integer({"jobs", "", "N", "", "flights flown at the same time",
-	                 "OpenMP threads; the default is the OpenMP thread count (OMP_NUM_THREADS)"},
-	                jobs, 1, 1024);
-	std::string alphaList;
-	options.text({"alpha0-list", "", "A,B,...", "deg", "fly only these alpha0",
-	              "a subset of the seed's -85, -80, ..., 90 (default all 36)"},
-	             alphaList);
+	SweepRunOptions sweepOptions;
+	sweepOptions.jobs = omp_get_max_threads();
+	visitSweepRunOptions(options, sweepOptions);
+	const long& jobs = sweepOptions.jobs;
+	const std::string& alphaList = sweepOptions.alpha0_list;
 	app.footer(stepBoundHelp());
 	if (!parseToolCommandLine(app, argc, argv, std::cout)) return 0;
 	if (dir.empty()) throw InputError("--out = '' is out of range: must be a directory path");
@@ -238,24 +235,7 @@ int run(int argc, char** argv)
 	base.every = 1;
 
 	// the seed's 36 angles, or the subset asked for
-	std::vector<double> alphas;
-	for (int a = -85; a <= 90; a += 5) alphas.push_back(a);
-	if (!alphaList.empty()) {
-		const OptionInfo info{"alpha0-list", "", "A,B,...", "deg", ""};
-		std::vector<double> chosen;
-		std::stringstream ss(alphaList);
-		std::string item;
-		while (std::getline(ss, item, ',')) {
-			const double a = parseOptionNumber(info, item);
-			if (std::find(alphas.begin(), alphas.end(), a) == alphas.end() ||
-			    std::find(chosen.begin(), chosen.end(), a) != chosen.end())
-				throw InputError("--alpha0-list = '" + alphaList + "' is out of range: each entry must be one of the seed's -85, -80, ..., 90 deg, once");
-			chosen.push_back(a);
-		}
-		if (chosen.empty()) throw InputError("--alpha0-list = '' is out of range: must list at least one alpha0");
-		std::sort(chosen.begin(), chosen.end());
-		alphas = chosen;
-	}
+	const std::vector<double> alphas = sweepAlphas(alphaList);
 	// the configurations; every one validated before any flight starts. A coupled flight keeps its
 	// outputs (VTK, snapshots, checkpoints) in a folder of its own, and continues its checkpoint
 	// when one is there

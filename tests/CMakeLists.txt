@@ -36,3 +36,8 @@ if(WB_DEMO_TESTS AND WB_BUILD_DEMOS)
   endforeach()
   gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
 endif()
+
+# tests/python: the Python module, run by pytest with the module's Python.
+if(WB_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

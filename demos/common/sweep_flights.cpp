@@ -13,6 +13,37 @@
 
 namespace wb {
 
+void visitSweepRunOptions(OptionVisitor& v, SweepRunOptions& s)
+{
+	v.integer({"jobs", "", "N", "", "flights flown at the same time",
+	           "OpenMP threads; the default is the OpenMP thread count (OMP_NUM_THREADS)"},
+	          s.jobs, 1, 1024);
+	v.text({"alpha0-list", "", "A,B,...", "deg", "fly only these alpha0",
+	        "a subset of the seed's -85, -80, ..., 90 (default all 36)"},
+	       s.alpha0_list);
+}
+
+std::vector<double> sweepAlphas(const std::string& list)
+{
+	std::vector<double> alphas;
+	for (int a = -85; a <= 90; a += 5) alphas.push_back(a);
+	if (list.empty()) return alphas;
+	const OptionInfo info{"alpha0-list", "", "A,B,...", "deg", ""};
+	std::vector<double> chosen;
+	std::stringstream ss(list);
+	std::string item;
+	while (std::getline(ss, item, ',')) {
+		const double a = parseOptionNumber(info, item);
+		if (std::find(alphas.begin(), alphas.end(), a) == alphas.end() ||
+		    std::find(chosen.begin(), chosen.end(), a) != chosen.end())
+			throw InputError("--alpha0-list = '" + list + "' is out of range: each entry must be one of the seed's -85, -80, ..., 90 deg, once");
+		chosen.push_back(a);
+	}
+	if (chosen.empty()) throw InputError("--alpha0-list = '' is out of range: must list at least one alpha0");
+	std::sort(chosen.begin(), chosen.end());
+	return chosen;
+}
+
 std::string sweepFlightStem(double alpha0_deg) { return "flight_a" + formatNumber(alpha0_deg); }
 
 std::vector<const FlightRow*> flightRows(const SweepFlight& f)

@@ -15,6 +15,7 @@
 
 #include "flight.h"
 #include "json.h"
+#include "option_table.h"
 
 namespace wb {
 
@@ -30,6 +31,20 @@ struct SweepFlight {
 	double flightTime() const { return summary["flight_time"].asNumber(); }  // [s]
 	double wind() const { return config.wind; }                               // U [m/s]
 };
+
+// wb_sweep's options besides the flight table and its --out folder, listed once (option_table.h;
+// wb_sweep and windborne.sweep register them): --jobs, the flights flown at the same time (OpenMP
+// threads; the caller sets the default, the OpenMP thread count), and --alpha0-list.
+struct SweepRunOptions {
+	long jobs = 1;             // [1, 1024]
+	std::string alpha0_list;   // "A,B,..." [deg]; "" for the seed's 36 angles (sweepAlphas)
+};
+void visitSweepRunOptions(OptionVisitor& v, SweepRunOptions& s);
+
+// The alpha0 of a sweep [deg], ascending: the seed's -85, -80, ..., 90 for an empty `list`, else
+// the subset it names ("30,-85"). Throws InputError naming --alpha0-list for an entry that is not
+// one of the seed's angles or is given twice.
+std::vector<double> sweepAlphas(const std::string& list);
 
 // "flight_a-85" for alpha0 = -85 deg (the stem of the flight's files).
 std::string sweepFlightStem(double alpha0_deg);

@@ -1,0 +1,178 @@
+// windborne Python module: fly() and sweep(), wb_flight and wb_sweep as functions.
+#include <string>
+#include <vector>
+
+#include <omp.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "cli.h"
+#include "cli11_app.h"
+#include "csv_columns.h"
+#include "flight.h"
+#include "flight_options.h"
+#include "json_to_python.h"
+#include "keyword_options.h"
+#include "provenance.h"
+#include "sweep_flights.h"
+#include "trajectory_csv.h"
+#include "windborne/errors.h"
+
+namespace py = pybind11;
+
+namespace wb::python {
+
+namespace {
+
+// What wb_flight writes, as Python values.
+struct Flight {
+	py::dict trajectory;  // the trajectory CSV's columns
+	py::dict summary;     // the summary JSON
+};
+
+// the summary records the tool's command line that flies the same flight
+Flight flightOutput(const FlightConfig& c, const FlightResult& r, const std::string& tool, const std::vector<std::string>& args)
+{
+	std::vector<const char*> argv{tool.c_str()};
+	for (const std::string& a : args) argv.push_back(a.c_str());
+	Json summary = flightSummary(c, r);
+	recordProvenance(summary, commandLineText(static_cast<int>(argv.size()), argv.data()));
+	return {csvColumns(trajectoryCsv(r), "trajectory"), toPython(summary).cast<py::dict>()};
+}
+
+std::set<std::string> flightFlags()
+{
+	FlightConfig scratch;
+	FlagNames flags;
+	visitFlightOptions(flags, scratch);
+	return flags.names();
+}
+
+// a broken guard of a quasi-steady flight is a step too large for it (wb_flight's message)
+InputError dtError(const FlightConfig& c, const SimulationError& e)
+{
+	return InputError("--dt = " + formatNumber(c.dt) + " s: the simulation stopped: " + e.what() +
+	                  " (use a smaller --dt)");
+}
+
+Flight fly(const py::kwargs& options)
+{
+	CLI::App app("", "wb_flight");
+	app.set_help_flag();
+	FlightConfig c;
+	Cli11Options table(app);
+	visitFlightOptions(table, c);
+	const std::vector<std::string> args = keywordArguments(options, flightFlags());
+	parseKeywordArguments(app, args);
+	validateFlightConfig(c);
+	validateFlightModel(c);
+	FlightResult r;
+	{
+		py::gil_scoped_release release;
+		try {
+			r = runFlight(c);
+		} catch (const SimulationError& e) {
+			if (c.model == "cfd") throw;
+			throw dtError(c, e);
+		}
+	}
+	return flightOutput(c, r, "wb_flight", args);
+}
+
+std::vector<Flight> sweep(const py::kwargs& options)
+{
+	CLI::App app("", "wb_sweep");
+	app.set_help_flag();
+	FlightConfig base;
+	Cli11Options table(app);
+	table.omit({"alpha0", "yaw", "every"});  // alpha0 is swept, yaw 0; every flight keeps every step
+	visitFlightOptions(table, base);
+	SweepRunOptions run;
+	run.jobs = omp_get_max_threads();
+	table.group("Sweep", "");
+	visitSweepRunOptions(table, run);
+	const std::vector<std::string> args = keywordArguments(options, flightFlags());
+	parseKeywordArguments(app, args);
+
+	// the configurations, every one validated before any flight starts; a coupled flight's outputs
+	// go to a folder of its own
+	std::vector<FlightConfig> cs;
+	for (double a : sweepAlphas(run.alpha0_list)) {
+		FlightConfig c = base;
+		c.alpha0_deg = a;
+		if (c.model == "cfd") c.cfd.out_dir = base.cfd.out_dir + "/" + sweepFlightStem(a) + "_cfd";
+		validateFlightConfig(c);
+		cs.push_back(c);
+	}
+	validateFlightModel(cs.front());
+
+	const int n = static_cast<int>(cs.size());
+	std::vector<FlightResult> results(cs.size());
+	std::vector<std::string> errors(cs.size());
+	std::vector<char> simErr(cs.size(), 0), inputErr(cs.size(), 0);
+	{
+		py::gil_scoped_release release;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(static_cast<int>(run.jobs))
+		for (int i = 0; i < n; ++i) {
+			try {
+				results[std::size_t(i)] = runFlight(cs[std::size_t(i)]);
+			} catch (const SimulationError& e) {
+				errors[std::size_t(i)] = e.what();
+				simErr[std::size_t(i)] = 1;
+			} catch (const InputError& e) {
+				errors[std::size_t(i)] = e.what();
+				inputErr[std::size_t(i)] = 1;
+			} catch (const std::exception& e) {
+				errors[std::size_t(i)] = e.what();
+			}
+		}
+	}
+	// the first failed flight in alpha0 order, with wb_sweep's message
+	for (std::size_t i = 0; i < cs.size(); ++i) {
+		if (errors[i].empty()) continue;
+		const std::string where = "flight alpha0 = " + formatNumber(cs[i].alpha0_deg) + " deg: ";
+		if (simErr[i])
+			throw InputError("--dt = " + formatNumber(base.dt) + " s: the simulation stopped in " + where + errors[i] +
+			                 " (use a smaller --dt)");
+		if (inputErr[i]) throw InputError(where + errors[i]);
+		throw std::runtime_error(where + errors[i]);
+	}
+	std::vector<Flight> out;
+	for (std::size_t i = 0; i < cs.size(); ++i) out.push_back(flightOutput(cs[i], results[i], "wb_sweep", args));
+	return out;
+}
+
+}  // namespace
+
+void bindFlight(py::module_& m)
+{
+	py::class_<Flight>(m, "Flight", "One flight as wb_flight writes it: its trajectory and its summary.")
+	    .def_readonly("trajectory", &Flight::trajectory,
+	                  "dict of float64 arrays keyed by the trajectory CSV's header t, x, y, z, qw, qx, qy, qz, vx, vy, "
+	                  "vz, wx, wy, wz, Fx, Fy, Fz, Mx, My, Mz: time [s], centroid [m], orientation quaternion, velocity "
+	                  "[m/s], angular velocity [rad/s], aerodynamic force [N] and moment about the centroid [N m], world "
+	                  "frame; one element per kept row")
+	    .def_readonly("summary", &Flight::summary,
+	                  "dict of the summary JSON (dimensionless groups, impact, flight mode, inputs, version); "
+	                  "command_line is the wb_flight (or wb_sweep) command line of the same flight")
+	    .def("__repr__", [](const Flight& f) {
+		    const py::dict& s = f.summary;
+		    return "Flight(model=" + std::string(py::repr(s["model"])) + ", landed=" + std::string(py::repr(s["landed"])) +
+		           ", flight_time=" + std::string(py::repr(s["flight_time"])) +
+		           " s, rows=" + std::to_string(py::len(f.trajectory["t"])) + ")";
+	    });
+	m.def("fly", &fly,
+	      "fly(**options) -> Flight\n\n"
+	      "Flies one plate as wb_flight does. The keywords are wb_flight's options, dashes as underscores, with "
+	      "the same defaults (model='qs2', alpha0=30, wind=20, ...; see wb_flight --help): numbers, sequences "
+	      "for vectors (v0=(1, 0, 0)), str, None for no coefficient file, True for a flag (hinge=True). An "
+	      "unknown keyword or a bad value raises ValueError with wb_flight's one-line message.");
+	m.def("sweep", &sweep,
+	      "sweep(**options) -> list[Flight]\n\n"
+	      "Flies the flights of wb_sweep (alpha0 = -85, -80, ..., 90 deg, or alpha0_list=[...], a subset), jobs "
+	      "at a time (OpenMP), with wb_sweep's flight options as keywords (not alpha0, yaw, every). Returns one "
+	      "Flight per alpha0, ascending; each summary is wb_sweep's flight_a<alpha0>_summary.json.");
+}
+
+}  // namespace wb::python
