@@ -143,6 +143,40 @@ std::vector<Flight> sweep(const py::kwargs& options)
 	return out;
 }
 
+// the docstrings end with the keywords and their help lines, from the same tables
+const char* flyDoc()
+{
+	static const std::string doc = [] {
+		FlightConfig c;
+		KeywordHelp help;
+		visitFlightOptions(help, c);
+		return "Flies one plate as wb_flight does. The keywords are wb_flight's options, dashes as underscores, with "
+		       "the same defaults: numbers, sequences for vectors (v0=(1, 0, 0)), str, None for no coefficient file, "
+		       "True for a flag (hinge=True). An unknown keyword or a bad value raises ValueError with wb_flight's "
+		       "one-line message.\n" +
+		       help.text() + "\n" + stepBoundHelp() + "\n";
+	}();
+	return doc.c_str();
+}
+
+const char* sweepDoc()
+{
+	static const std::string doc = [] {
+		FlightConfig c;
+		KeywordHelp help({"alpha0", "yaw", "every"});
+		visitFlightOptions(help, c);
+		SweepRunOptions run;
+		run.jobs = omp_get_max_threads();
+		help.group("Sweep", "");
+		visitSweepRunOptions(help, run);
+		return "Flies the flights of wb_sweep (alpha0 = -85, -80, ..., 90 deg, or alpha0_list=[...], a subset), jobs "
+		       "at a time (OpenMP), with wb_sweep's flight options as keywords (not alpha0, yaw, every). Returns one "
+		       "Flight per alpha0, ascending; each summary is wb_sweep's flight_a<alpha0>_summary.json.\n" +
+		       help.text() + "\n" + stepBoundHelp() + "\n";
+	}();
+	return doc.c_str();
+}
+
 }  // namespace
 
 void bindFlight(py::module_& m)
@@ -162,17 +196,8 @@ void bindFlight(py::module_& m)
 		           ", flight_time=" + std::string(py::repr(s["flight_time"])) +
 		           " s, rows=" + std::to_string(py::len(f.trajectory["t"])) + ")";
 	    });
-	m.def("fly", &fly,
-	      "fly(**options) -> Flight\n\n"
-	      "Flies one plate as wb_flight does. The keywords are wb_flight's options, dashes as underscores, with "
-	      "the same defaults (model='qs2', alpha0=30, wind=20, ...; see wb_flight --help): numbers, sequences "
-	      "for vectors (v0=(1, 0, 0)), str, None for no coefficient file, True for a flag (hinge=True). An "
-	      "unknown keyword or a bad value raises ValueError with wb_flight's one-line message.");
-	m.def("sweep", &sweep,
-	      "sweep(**options) -> list[Flight]\n\n"
-	      "Flies the flights of wb_sweep (alpha0 = -85, -80, ..., 90 deg, or alpha0_list=[...], a subset), jobs "
-	      "at a time (OpenMP), with wb_sweep's flight options as keywords (not alpha0, yaw, every). Returns one "
-	      "Flight per alpha0, ascending; each summary is wb_sweep's flight_a<alpha0>_summary.json.");
+	m.def("fly", &fly, flyDoc());
+	m.def("sweep", &sweep, sweepDoc());
 }
 
 }  // namespace wb::python

@@ -46,6 +46,37 @@ std::string valueText(const std::string& option, const py::handle& v)
 
 }  // namespace
 
+void KeywordHelp::group(const std::string& title, const std::string& description)
+{
+	m_text += "\n" + title + (description.empty() ? "" : " (" + description + ")") + ":\n";
+}
+
+void KeywordHelp::line(const OptionInfo& o, const std::string& help)
+{
+	if (m_omit.count(o.name)) return;
+	std::string keyword = o.name;
+	for (char& ch : keyword)
+		if (ch == '-') ch = '_';
+	m_text += "    " + keyword + ": " + help + "\n";
+}
+
+void KeywordHelp::number(const OptionInfo& o, double& value, const Range& range) { line(o, helpNumber(o, value, range)); }
+void KeywordHelp::integer(const OptionInfo& o, long& value, long lo, long hi) { line(o, helpInteger(o, value, lo, hi)); }
+void KeywordHelp::choice(const OptionInfo& o, std::string& value, const std::vector<std::string>& allowed)
+{
+	line(o, helpChoice(o, value, allowed));
+}
+void KeywordHelp::inputFile(const OptionInfo& o, std::string& path) { line(o, helpText(o, path)); }
+void KeywordHelp::text(const OptionInfo& o, std::string& value) { line(o, helpText(o, value)); }
+void KeywordHelp::flag(const OptionInfo& o, bool& value)
+{
+	line(o, o.help + " (True or False, default False)" + (o.note.empty() ? "" : "; " + o.note));
+}
+void KeywordHelp::vector(const OptionInfo& o, double* values, int n, const Range& component)
+{
+	line(o, helpVector(o, values, n, component));
+}
+
 std::vector<std::string> keywordArguments(const py::kwargs& options, const std::set<std::string>& flags)
 {
 	std::vector<std::string> args;

@@ -38,6 +38,28 @@ private:
 	std::set<std::string> m_names;
 };
 
+// The keyword list of a docstring: per visited option, its keyword (dashes as underscores) and
+// the tool's help line ("    air_density: air density [kg/m^3], > 0 (default 1.225)"), under each
+// group's title.
+class KeywordHelp : public OptionVisitor {
+public:
+	explicit KeywordHelp(std::set<std::string> omit = {}) : m_omit(std::move(omit)) {}
+	void group(const std::string& title, const std::string& description) override;
+	void number(const OptionInfo& o, double& value, const Range& range) override;
+	void integer(const OptionInfo& o, long& value, long lo, long hi) override;
+	void choice(const OptionInfo& o, std::string& value, const std::vector<std::string>& allowed) override;
+	void inputFile(const OptionInfo& o, std::string& path) override;
+	void text(const OptionInfo& o, std::string& value) override;
+	void flag(const OptionInfo& o, bool& value) override;
+	void vector(const OptionInfo& o, double* values, int n, const Range& component) override;
+	const std::string& text() const { return m_text; }
+
+private:
+	void line(const OptionInfo& o, const std::string& help);
+	std::set<std::string> m_omit;
+	std::string m_text;
+};
+
 // The command-line arguments of the keywords, in their order ("--air-density", "1.2", ...).
 // Throws wb::InputError for a flag given something other than True or False, or a value that is
 // neither a number, a sequence of numbers, a str nor None.

@@ -6,6 +6,7 @@ the summary JSON with .summary (every key exactly; command_line records the tool
 """
 import csv
 import json
+import re
 
 import numpy as np
 import pytest
@@ -131,3 +132,16 @@ def test_bool_for_a_number_is_refused_by_the_option_parser():
 def test_value_of_no_accepted_type_raises_value_error():
     with pytest.raises(ValueError, match=r"^--mass = \{\} is not accepted: must be a number"):
         windborne.fly(mass={})
+
+
+def test_every_wb_flight_option_is_a_documented_keyword(run_tool):
+    out = run_tool("wb_flight", "--help")
+    assert out.returncode == 0
+    options = set(re.findall(r"^\s+--([a-z0-9-]+)", out.stdout, re.M)) - {"help", "version", "out", "summary", "plot"}
+    assert {"model", "alpha0", "wind", "air-density", "v0", "hinge"} <= options
+    documented = set(re.findall(r"^    ([a-z0-9_]+): ", windborne.fly.__doc__, re.M))
+    assert documented == {name.replace("-", "_") for name in options}
+    # the defaults the help lines state are the flight's: alpha0 = 30 deg, wind 20 m/s, model qs2
+    assert "    alpha0: initial angle of attack [deg], in [-180, 180] (default 30)" in windborne.fly.__doc__
+    inputs = windborne.fly(duration=0.01).summary["inputs"]
+    assert (inputs["alpha0_deg"], inputs["wind"], inputs["model"]) == (30, 20, "qs2")
