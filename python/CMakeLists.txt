@@ -2,7 +2,7 @@
 # scene and the force models' coefficients, built as build/python/windborne.<abi>.so so that
 # `PYTHONPATH=build/python python3 -c "import windborne"` works from the top of the tree.
 if(NOT WB_PYTHON_FOUND)
-  message(FATAL_ERROR "WB_BUILD_PYTHON needs the Python 3 headers (python3-dev) and pybind11 (pybind11-dev)")
+  message(FATAL_ERROR "WB_BUILD_PYTHON needs WB_BUILD_DEMOS, the Python 3 headers (python3-dev) and pybind11 (pybind11-dev)")
 endif()
 
 pybind11_add_module(windborne_python MODULE NO_EXTRAS
