@@ -12,6 +12,7 @@ pybind11_add_module(windborne_python MODULE NO_EXTRAS
   src/json_to_python.cpp
   src/keyword_options.cpp
   src/module.cpp
+  src/python_signals.cpp
   src/scene_binding.cpp
 )
 set_target_properties(windborne_python PROPERTIES OUTPUT_NAME windborne

@@ -1,4 +1,5 @@
 // windborne Python module: fly() and sweep(), wb_flight and wb_sweep as functions.
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "json_to_python.h"
 #include "keyword_options.h"
 #include "provenance.h"
+#include "python_signals.h"
 #include "sweep_flights.h"
 #include "trajectory_csv.h"
 #include "windborne/errors.h"
@@ -67,15 +69,39 @@ Flight fly(const py::kwargs& options)
 	parseKeywordArguments(app, args);
 	validateFlightConfig(c);
 	validateFlightModel(c);
+	// Ctrl-C, looked for every 0.2 s of wall time: a coupled flight stops as wb_flight does on
+	// SIGINT (a checkpoint after the step in progress), any other at once
+	std::atomic<bool> stop{false};
+	FlightRunControl control;
+	const bool coupled = c.model == "cfd";
+	if (coupled) control.stop = &stop;
+	double nextCheck = 0.2;
+	control.progress = [&](const FlightProgress& p) {
+		if (p.wall < nextCheck || stop.load()) return;
+		nextCheck = p.wall + 0.2;
+		if (!pythonSignalPending()) return;
+		if (!coupled) throw PythonSignal();
+		stop.store(true);
+	};
 	FlightResult r;
+	std::string interrupted;
 	{
 		py::gil_scoped_release release;
 		try {
-			r = runFlight(c);
+			r = runFlight(c, control);
+		} catch (const PythonSignal&) {
+			interrupted = "the flight was interrupted";
+		} catch (const FlightInterrupted& e) {
+			interrupted = e.what();
 		} catch (const SimulationError& e) {
-			if (c.model == "cfd") throw;
+			if (coupled) throw;
 			throw dtError(c, e);
 		}
+	}
+	if (!interrupted.empty()) {
+		PyErr_Clear();
+		PyErr_SetString(PyExc_KeyboardInterrupt, interrupted.c_str());
+		throw py::error_already_set();
 	}
 	return flightOutput(c, r, "wb_flight", args);
 }

@@ -8,6 +8,7 @@
 
 #include "bindings.h"
 #include "csv_columns.h"
+#include "python_signals.h"
 #include "scene.h"
 #include "windborne/errors.h"
 
@@ -98,6 +99,21 @@ py::dict impactDict(const Scene& s, int i)
 	d["building"] = s.hitBuilding(i);
 	d["plate"] = s.hitPlate(i);
 	return d;
+}
+
+// steps while more() holds, without the global lock, looking for Ctrl-C every 1000 steps
+template <class More>
+void stepWhile(Scene& s, More more)
+{
+	bool signalled = false;
+	{
+		py::gil_scoped_release release;
+		for (long k = 1; !signalled && more(); ++k) {
+			s.step();
+			signalled = k % 1000 == 0 && pythonSignalPending();
+		}
+	}
+	if (signalled) throw py::error_already_set();
 }
 
 }  // namespace
@@ -191,17 +207,19 @@ void bindScene(py::module_& m)
 	        "step",
 	        [](Scene& s, long n) {
 		        if (n < 0) throw InputError("n = " + std::to_string(n) + " is out of range: must be >= 0");
-		        py::gil_scoped_release release;
-		        for (long k = 0; k < n; ++k) s.step();
+		        long done = 0;
+		        stepWhile(s, [&] { return done++ < n; });
 	        },
-	        py::arg("n") = 1, "advances n substeps of dt (SimulationError if a guard trips)")
+	        py::arg("n") = 1,
+	        "advances n substeps of dt (SimulationError if a guard trips); Ctrl-C stops it after a whole step "
+	        "(KeyboardInterrupt)")
 	    .def(
 	        "run_until",
-	        [](Scene& s, double t) {
-		        py::gil_scoped_release release;
-		        s.runUntil(t);
+	        [](Scene& s, double t_end) {
+		        requireFinite("t_end", t_end, "s");
+		        stepWhile(s, [&] { return s.time() < t_end - 0.5 * s.def().dt; });
 	        },
-	        py::arg("t_end"), "steps until time >= t_end - dt/2 [s]")
+	        py::arg("t_end"), "steps until time >= t_end - dt/2 [s], as Scene::runUntil")
 	    .def_property_readonly("time", &Scene::time, "simulated time [s]")
 	    .def_property_readonly("steps", &Scene::steps, "substeps taken")
 	    .def_property_readonly("plate_count", &Scene::plateCount)

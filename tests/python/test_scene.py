@@ -1,5 +1,7 @@
 """Scenes built and stepped from Python: closed forms of free fall, a drop on a roof, the wind."""
+import _thread
 import math
+import threading
 
 import numpy as np
 import pytest
@@ -113,3 +115,20 @@ def test_bad_definitions_raise_value_error_naming_the_field():
     s = windborne.Scene(windborne.SceneDef())
     with pytest.raises(ValueError, match=r"^plate = 0 is out of range"):
         s.impact(0)
+
+
+def test_ctrl_c_stops_a_long_step_between_whole_steps():
+    s = falling_plate_scene(aero=False, y0=1e9, record_every=0)
+    n = 10**8
+    timer = threading.Timer(0.2, _thread.interrupt_main)
+    timer.start()
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            s.step(n)
+    finally:
+        timer.cancel()
+    # stopped early, at a whole step: the state is the integrator's after s.steps steps
+    k = s.steps
+    assert 0 < k < n
+    assert s.time == k * 1e-3
+    assert s.v_WP[0][1] == pytest.approx(-G * 1e-3 * k, rel=1e-9)
