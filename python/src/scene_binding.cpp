@@ -8,6 +8,7 @@
 
 #include "bindings.h"
 #include "csv_columns.h"
+#include "flight.h"
 #include "python_signals.h"
 #include "scene.h"
 #include "windborne/errors.h"
@@ -120,6 +121,12 @@ void stepWhile(Scene& s, More more)
 
 void bindScene(py::module_& m)
 {
+	m.def(
+	    "orientation", [](double alpha0_deg, double yaw_deg) { return toQuat(initialOrientation(alpha0_deg, yaw_deg)); },
+	    py::arg("alpha0_deg"), py::arg("yaw_deg") = 0.0,
+	    "wb_flight's release orientation q0 = q(+Y, yaw) q(+Z, -alpha0) as (w, x, y, z): pitched by theta0 = -alpha0 "
+	    "[deg] about +Z (alpha0 > 0 raises the upwind edge), then yawed about world +Y [deg]");
+
 	py::class_<PlateGeometry> geometry(m, "PlateGeometry", "Plate dimensions [m]: chord along body x, span along body z, thickness along body y.");
 	geometry.def(py::init([](const py::kwargs& kw) { return withFields(PlateGeometry{}, kw, "PlateGeometry"); }))
 	    .def_readwrite("length", &PlateGeometry::length, "chord L [m] (default 1)")

@@ -132,3 +132,30 @@ def test_ctrl_c_stops_a_long_step_between_whole_steps():
     assert 0 < k < n
     assert s.time == k * 1e-3
     assert s.v_WP[0][1] == pytest.approx(-G * 1e-3 * k, rel=1e-9)
+
+
+def test_orientation_is_the_release_orientation_of_fly():
+    for alpha0, yaw in ((30, 0), (-45, 20)):
+        q = windborne.orientation(alpha0, yaw)
+        assert sum(c * c for c in q) == pytest.approx(1.0, abs=1e-15)
+        first = windborne.fly(model="qs3d", alpha0=alpha0, yaw=yaw, duration=0.01).trajectory
+        np.testing.assert_allclose(q, [first[k][0] for k in ("qw", "qx", "qy", "qz")], rtol=0, atol=1e-15)
+    # theta0 = -alpha0 about +Z: q = (cos(alpha0/2), 0, 0, -sin(alpha0/2))
+    np.testing.assert_allclose(windborne.orientation(30), [math.cos(math.pi / 12), 0, 0, -math.sin(math.pi / 12)],
+                               rtol=0, atol=1e-16)
+
+
+def test_scene_of_the_flight_reproduces_fly_bit_for_bit():
+    # wb_flight's world: ground, uniform wind U e_x, one planar plate 10 m up pitched by alpha0
+    scene = windborne.SceneDef(model="qs2")
+    scene.wind = windborne.SceneWind(kind="uniform", uniform_W=(20, 0, 0))
+    scene.add_plate(windborne.PlateDef(x_WP=(0, 10, 0), q_WP=windborne.orientation(30), planar=True))
+    s = windborne.Scene(scene)
+    s.step(1000)
+    flight = windborne.fly(duration=1.0).trajectory
+    traj = s.trajectory(0)
+    assert list(traj) == list(flight)
+    # the scene's clock is steps dt, the flight's the plugin's sum of dt
+    np.testing.assert_allclose(traj.pop("t"), flight["t"][:1000], rtol=0, atol=1e-12)
+    for name, column in traj.items():
+        np.testing.assert_array_equal(column, flight[name][:1000], err_msg=name)
