@@ -8,7 +8,7 @@ set -euo pipefail
 B="${1:-build}/bin"
 OUT="${2:-reference_flight}"
 D=docs/validation/coupled/data/reference_flight
-TABLE=docs/validation/ibm/forced_rotation_3d_n12_slip_coefficients.csv
+TABLE=data/validation/forced-rotation/ibm/forced_rotation_3d_n12_slip_coefficients.csv
 mkdir -p "$OUT" "$D"
 fly() {
 	local name=$1; shift
