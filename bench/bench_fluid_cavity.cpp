@@ -16,7 +16,7 @@
 //    at the same fixed dt with the Crank-Nicolson viscous term, or adaptive at CFL 0.5 with the
 //    explicit one, --viscous explicit); max |u - u_Ghia| on x = 0.5 and max |v - v_Ghia| on y = 0.5 over the
 //    interior points of Ghia, Ghia & Shin (1982) Tables I and II (Re 100, 400, 1000; demos/common/ghia1982.h, from
-//    ../shared/reference/fluid-benchmarks.md C.2). Both codes are post-processed identically from
+//    as transcribed in Ghia et al.'s Tables I and II). Both codes are post-processed identically from
 //    cell-centred velocities at fourth order (centreline() below: 4-point midpoint formula across
 //    the line, cubic Lagrange interpolation along it through the cell centres and the wall values),
 //    and both cell-centred fields are written to --out for re-analysis.
@@ -481,7 +481,7 @@ int main(int argc, char** argv)
 				const double foamNs = 1e9 * wall / (cells * steps);
 				std::printf("icoFoam (1 process, PISO 2 correctors, GAMG p): %ld steps of dt %g, wall %.3f s (CPU %.3f s; incl. start-up), %.1f ns/cell/step wall\n",
 					steps, dt, wall, cpuF, foamNs);
-				std::printf("anchor (fluid-benchmarks.md): icoFoam 30.8 s for 200 steps at 256^2, ~2,350 ns/cell/step\n");
+				std::printf("anchor (docs/validation/fluid.md): icoFoam 30.8 s for 200 steps at 256^2, ~2,350 ns/cell/step\n");
 				for (const auto& [name, r] : runs)
 				{
 					const double oursNs = 1e9 * r.wall / (cells * r.steps);

@@ -15,7 +15,7 @@
 // DIR/tgv3d_<n>_<advection>_<les>.csv (t, E, -dE/dt, resolved 2 nu <S:S>). With an LES model
 // -dE/dt includes the subgrid dissipation; the last column is the resolved molecular part only.
 //
-// Anchors (../shared/reference/fluid-benchmarks.md, section A.3, "measured here" on the same
+// Anchors (docs/validation/fluid.md, "Performance"; measured side by side on the same
 // 2-core AMD EPYC VM): CaNS git 245a233, 3D TGV Re 1600 at 128^3, double precision, -O3, RK3 with
 // 3 FFT Poisson solves per step: 1.42 s/step = 678 ns/cell/step on 1 core, 0.72-0.79 s/step =
 // ~350 ns/cell/step on 2 MPI ranks.
@@ -36,8 +36,8 @@ using namespace wb::fluid;
 
 namespace {
 
-constexpr double kCansNs1 = 678.0;  // ns/cell/step, 1 core (fluid-benchmarks.md A.3)
-constexpr double kCansNs2 = 350.0;  // ns/cell/step, 2 MPI ranks (fluid-benchmarks.md A.3)
+constexpr double kCansNs1 = 678.0;  // ns/cell/step, 1 core (docs/validation/fluid.md)
+constexpr double kCansNs2 = 350.0;  // ns/cell/step, 2 MPI ranks (docs/validation/fluid.md)
 
 SolverDef tgvDef(int n, int threads, Advection adv = Advection::Central)
 {
@@ -237,7 +237,7 @@ int main(int argc, char** argv)
 		const double nsCell = 1e9 * wall / (cells * double(s.stepCount()));
 		std::printf("  %lld steps, wall %.1f s, %.1f ns/cell/step (%d thread(s))\n", (long long)s.stepCount(), wall, nsCell, fullThreads);
 		std::printf("  peak -dE/dt = %.5f at t = %.2f; peak 2 nu <S:S> = %.5f at t = %.2f\n", peak, tPeak, peakRes, tPeakRes);
-		std::printf("  literature (Brachet et al. 1983, van Rees et al. 2011; fluid-benchmarks.md C.1): 0.0127-0.013 near t = 9\n");
+		std::printf("  literature (Brachet et al. 1983, van Rees et al. 2011): 0.0127-0.013 near t = 9\n");
 		std::printf("  error of the peak -dE/dt vs 0.0127: %+.1f %%, vs 0.013: %+.1f %%\n", 100.0 * (peak / 0.0127 - 1.0), 100.0 * (peak / 0.013 - 1.0));
 		std::printf("  time-to-solution: windborne %.0f s; CaNS 2 ranks for the same %lld steps %.0f s; ratio CaNS/ours %.2f\n",
 			wall, (long long)s.stepCount(), kCansNs2 * 1e-9 * cells * double(s.stepCount()),

@@ -2,7 +2,7 @@
 
 # Bullet, double precision. Debian's BulletConfig.cmake is broken (relative include dir, and it
 # lists BulletInverseDynamics from -extras) and CMake's FindBullet silently gives the
-# single-precision libraries (bullet-notes section 3). pkg-config bullet-float64 is correct and
+# single-precision libraries (third_party_notes/bullet.md). pkg-config bullet-float64 is correct and
 # carries -DBT_USE_DOUBLE_PRECISION to every consumer through the imported target.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET64 REQUIRED IMPORTED_TARGET GLOBAL bullet-float64>=3.24)

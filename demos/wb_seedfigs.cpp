@@ -15,7 +15,7 @@
 //                 effective angle of attack, and their cycle means
 //   modes.png, modes.json   the flight mode and t* = g t / U of every flight against the seed's
 //   figures.json  the numbers behind the figures
-// Fig 9's definitions (qs-models.md section 2; demos/common/phase_average.h): relative wind
+// Fig 9's definitions (docs/models/static-coefficients.md; demos/common/phase_average.h): relative wind
 // W = U e_x - v (U from the summary's inputs), V = |W|, w = W / V, q = rho V^2 / 2, A = L W;
 // C_D = F.w / (q A), C_L = F.(e_z x w) / (q A), C_M = M_z / (q A L), F and M the trajectory's
 // aerodynamic force and moment about the centroid; alpha = wrap(beta - theta), beta = atan2(W_y,

@@ -1,5 +1,5 @@
 // windborne demos: a software btIDebugDraw that projects Bullet's 3-D debug lines onto a Canvas
-// (pinhole or orthographic camera), for headless pictures (bullet-notes section 4.3).
+// (pinhole or orthographic camera), for headless pictures (third_party_notes/bullet.md).
 // World axes: X along-wind, Y up, Z crosswind; lengths in metres.
 #ifndef WINDBORNE_DEMOS_DEBUG_DRAW_RENDERER_H
 #define WINDBORNE_DEMOS_DEBUG_DRAW_RENDERER_H

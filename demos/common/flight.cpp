@@ -93,7 +93,7 @@ CoefficientInfo coefficientInfo(const FlightConfig& c)
 	return {rc.source(), rc.isEstimate()};
 }
 
-// qs-models.md section 1: K = rho U^2 A / (2 m g), Fr_L = U / sqrt(g L), D = m L^2 / Izz; K and
+// docs/models/conventions.md: K = rho U^2 A / (2 m g), Fr_L = U / sqrt(g L), D = m L^2 / Izz; K and
 // Fr_L are left 0 when g = 0 (undefined)
 Dimensionless dimensionlessGroups(const FlightConfig& c, double Izz)
 {
@@ -290,7 +290,7 @@ Json flightSummary(const FlightConfig& c, const FlightResult& r)
 	co.set("estimate", Json(r.coefficients_estimate));
 	if (!r.coefficients_fnv1a64.empty()) co.set("fnv1a64", Json(r.coefficients_fnv1a64));
 	if (r.coefficients_estimate)
-		co.set("note", Json("rotating-plate mean/rms coefficients are ESTIMATE defaults (qs-models.md section 4), "
+		co.set("note", Json("rotating-plate mean/rms coefficients are ESTIMATE defaults (docs/models/static-coefficients.md), "
 		                    "not published fits; supply --coefficients to replace them"));
 	j.set("coefficients", co);
 	j.set("steps", Json(r.steps));

@@ -4,7 +4,7 @@
 // Scene: a Bullet double-precision world with gravity (0, -g, 0) (g = --gravity, default
 // 9.81 m/s^2), a static ground plane y = 0, a uniform wind U along +X, one plate (PlateDef)
 // released with its centroid at (0, H, 0), velocity v0 and angular velocity omega0 (world frame)
-// and orientation q0 = q(+Y, yaw) * q(+Z, -alpha0) (qs-models.md section 2), and an AeroPlugin
+// and orientation q0 = q(+Y, yaw) * q(+Z, -alpha0) (docs/models/conventions.md), and an AeroPlugin
 // running the chosen force model. Each step is one Bullet substep of dt (stepSimulation(dt, 0)).
 // The flight ends at the first contact of the plate with the ground (AeroPlugin impact record) or
 // at `duration`, whichever comes first.
@@ -51,7 +51,7 @@ struct CfdFlightConfig {
 	std::string restart;               // a checkpoint to continue from ("" none)
 };
 
-// Inputs of one flight. Defaults: the seed's reference case (qs-models.md section 1), released
+// Inputs of one flight. Defaults: the seed's reference case (docs/models/conventions.md), released
 // at rest. Each field is set by the wb_flight option of the same name (flight_options.h).
 struct FlightConfig {
 	std::string model = "qs2";         // none, qs1, qs2, qs3d, cfd
@@ -78,7 +78,7 @@ struct FlightConfig {
 BodyShape flightShape(const FlightConfig& c);
 
 // The a-priori step bound. Bullet's orientation update breaks down once |omega| dt > pi/4
-// (bullet-notes section 2.2), so dt must stay below (pi/4) / omega_max, omega_max a bound on
+// (third_party_notes/bullet.md), so dt must stay below (pi/4) / omega_max, omega_max a bound on
 // |omega| over the flight:
 //   omega_max = max(4 V_max / L, omega_spin)   aerodynamic models (qs1, qs2, qs3d)
 //   omega_max = omega_spin                      model none (no aerodynamic torque)
@@ -90,8 +90,8 @@ BodyShape flightShape(const FlightConfig& c);
 // - V_max bounds the speed |W| of the plate relative to the air, W = U e_x - v. The wind is
 //   uniform, so dW/dt = -dv/dt and along W: d|W|/dt = -D/m + g W_y/|W| <= g - rho A C_D |W|^2 / (2 m),
 //   with D the drag (the lift is normal to W). Over a rotation or flutter cycle the drag
-//   coefficient averages to the rotating plate's cycle mean Cbar_D(omega*) (qs-models.md
-//   section 4), at least C_D,ref = min of Cbar_D over 0 <= omega* <= 4 (0.63 with the ESTIMATE
+//   coefficient averages to the rotating plate's cycle mean Cbar_D(omega*) (docs/models/
+//   static-coefficients.md), at least C_D,ref = min of Cbar_D over 0 <= omega* <= 4 (0.63 with the ESTIMATE
 //   defaults). So |W| relaxes towards the still-air terminal speed
 //   V_t = sqrt(2 m g / (rho A C_D,ref)) (8.7 m/s for the reference plate) and stays below
 //   max(|W0|, V_t); the fluctuation of |W| within a cycle is covered by the factor 4 on omega*.
@@ -165,7 +165,7 @@ struct FlightResult {
 	std::vector<FlightRow> rows;   // steps 0, N, 2N, ... and the final state
 	std::vector<FlightRow> all;    // every step (for classifiers and dimensionless curves)
 	std::vector<FlightRow> hold_rows;  // every step of the hold before the release (t < 0, the body at rest)
-	// dimensionless groups of the configuration (qs-models.md section 1); K and Fr_L are 0 (and
+	// dimensionless groups of the configuration (docs/models/conventions.md); K and Fr_L are 0 (and
 	// null in the summary) when g = 0
 	double K = 0, Fr_L = 0, D = 0;
 	double mass = 0;
@@ -224,10 +224,10 @@ private:
 // is not in a checkpoint).
 FlightResult runFlight(const FlightConfig& c, const FlightRunControl& control = {});
 
-// omega* = |w| L / V with V = |U e_x - v| floored at 1e-6 m/s (qs-models.md section 2).
+// omega* = |w| L / V with V = |U e_x - v| floored at 1e-6 m/s (docs/models/static-coefficients.md).
 double omegaStar(const FlightRow& r, const FlightConfig& c);
 
-// Dimensionless trajectory variables (qs-models.md section 1), with g = c.gravity:
+// Dimensionless trajectory variables (docs/models/conventions.md), with g = c.gravity:
 // Kx* = K g x / U^2, Kt* = K g t / U; Ky* = K g (y - H) / U^2 (the drop, negative downwards).
 // Defined only if gravityScaled(c) (callers check).
 double ktStar(double t, const FlightResult& r, const FlightConfig& c);
@@ -235,7 +235,7 @@ double kxStar(double x, const FlightResult& r, const FlightConfig& c);
 double ktStar(double t, double K, const FlightConfig& c);
 double kxStar(double x, double K, const FlightConfig& c);
 
-// Empirical references (qs-models.md section 6; validation only, never model inputs):
+// Empirical references (docs/validation/sweep.md; validation only, never model inputs):
 // Lin, Letchford & Holmes (2006): Kx* = 0.456 T^2 - 0.148 T^3 + 0.024 T^4 - 0.0014 T^5, T = Kt*,
 // sigma 0.134 (unphysical past T ~ 7); u/U = 1 - exp(-sqrt(1.8 Kx*)), sigma_u 0.0814;
 // the seed's Eq 24 rational fit to its CFD trajectories.

@@ -23,7 +23,7 @@ CoefficientInfo coefficientInfo(const FlightConfig& c);
 struct Dimensionless {
 	double K, Fr_L, D;
 };
-// qs-models.md section 1: K = rho U^2 A / (2 m g), Fr_L = U / sqrt(g L), D = m L^2 / Izz; K and
+// docs/models/conventions.md: K = rho U^2 A / (2 m g), Fr_L = U / sqrt(g L), D = m L^2 / Izz; K and
 // Fr_L are left 0 when g = 0 (undefined)
 Dimensionless dimensionlessGroups(const FlightConfig& c, double Izz);
 

@@ -15,7 +15,7 @@ void modelOptions(OptionVisitor& v, FlightConfig& c)
 	v.choice({"model", "model", "M", "", "force model", "qs1 and qs2 are planar (3DOF in the XY plane); cfd: see below"},
 	         c.model, forceModelNames());
 	v.inputFile({"coefficients", "coefficients", "FILE", "", "rotating-plate coefficient table",
-	             "CSV with the columns of qs-models.md section 4; none: the ESTIMATE defaults"},
+	             "CSV with the columns of docs/models/static-coefficients.md; none: the ESTIMATE defaults"},
 	            c.coefficients);
 }
 

@@ -2,7 +2,7 @@
 // wb_fluid cavity and bench_fluid_cavity.
 //
 // Ghia, U., Ghia, K. N. & Shin, C. T. (1982), J. Comput. Phys. 48, 387-411, Tables I and II,
-// as transcribed in fluid-benchmarks.md C.2 (129^2 multigrid solution of the unit cavity, lid
+// (129^2 multigrid solution of the unit cavity, lid
 // u = 1 at y = 1). Interior points only: the wall values are trivially 0 and 1. Velocities are in
 // units of the lid speed, coordinates in units of the cavity side.
 #ifndef WINDBORNE_DEMOS_GHIA1982_H
@@ -44,7 +44,7 @@ inline int tableIndex(double re)
 	return re == 100.0 ? 0 : (re == 400.0 ? 1 : (re == 1000.0 ? 2 : -1));
 }
 
-// false for the table's known inconsistency, Re 400 at x = 0.9063 (fluid-benchmarks.md C.2):
+// false for the table's known inconsistency, Re 400 at x = 0.9063 (a misprint in the published table):
 // that point is left out of error measures
 inline bool vUsable(int table, int q)
 {

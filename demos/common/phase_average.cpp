@@ -70,7 +70,7 @@ RowCoefficients rowCoefficients(const FlightRow& r, const FlightConfig& c)
 	const double wx = Wx / out.V, wy = Wy / out.V, wz = Wz / out.V;
 	const double A = c.geometry.length * c.geometry.width, L = c.geometry.length;
 	const double qA = 0.5 * c.air_density * out.V * out.V * A;
-	// drag along w, lift along e_z x w = (-w_y, w_x, 0), moment about +Z (qs-models.md section 2)
+	// drag along w, lift along e_z x w = (-w_y, w_x, 0), moment about +Z (docs/models/static-coefficients.md)
 	out.C_D = (r.F_W.x() * wx + r.F_W.y() * wy + r.F_W.z() * wz) / qA;
 	out.C_L = (-r.F_W.x() * wy + r.F_W.y() * wx) / qA;
 	out.C_M = r.M_W.z() / (qA * L);

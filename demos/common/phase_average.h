@@ -1,6 +1,6 @@
 // windborne demos: a plate's aerodynamic coefficients along a trajectory and their phase average
 // over its last autorotation cycles, against the effective angle of attack (the seed's Fig 9,
-// Kakimpa et al. 2012; definitions of qs-models.md section 2).
+// Kakimpa et al. 2012; definitions of docs/models/static-coefficients.md).
 //
 // At a trajectory row (state and aerodynamic load, world frame, uniform wind U along +X):
 //   relative wind W = U e_x - v, V = |W| (floored at 1e-6 m/s), w = W / V, q = rho V^2 / 2, A = L W

@@ -2,9 +2,9 @@
 // demo tests and bench_aero (Box2D's rule: samples, tests and benchmarks run the same scene code).
 //
 // World: btDiscreteDynamicsWorld in double precision, gravity (0, -9.81, 0) m/s^2 set explicitly
-// (Bullet's default is -10, bullet-notes 2.7), sequential-impulse solver, dbvt broadphase.
+// (Bullet's default is -10, third_party_notes/bullet.md), sequential-impulse solver, dbvt broadphase.
 // Axes X along-wind, Y up (ground y = 0), Z crosswind; SI units. Every step is exactly one Bullet
-// substep of dt: stepSimulation(dt, 0) (bullet-notes 1.5).
+// substep of dt: stepSimulation(dt, 0) (third_party_notes/bullet.md).
 #ifndef WINDBORNE_DEMOS_SCENE_H
 #define WINDBORNE_DEMOS_SCENE_H
 

@@ -6,7 +6,7 @@
 //   per sweep, with the fits of fig5_plot.h and each sweep's sigma_u (the sample std of the final
 //   u/U) next to the experiments' 0.0814 and the seed's CFD's 0.162.
 // - Fig 8: alpha0 = 90, 55, +30 and -30 deg in columns; rows (a) the signed rotation rate
-//   omega*_z = w_z L / V (V = |U e_x - v|, qs-models.md section 2), (b) the translational speed
+//   omega*_z = w_z L / V (V = |U e_x - v|, docs/models/static-coefficients.md), (b) the translational speed
 //   |v| / U, (c) the trajectory Ky* = K g (y - H) / U^2 against Kx* = K g x / U^2; (a) and (b)
 //   against Kt* = K g t / U. The seed's axes are K-scaled: its horizontal axes run 0-16 in every
 //   row, which Kt* and Kx* reach (K = 8.3, 1.6 <= t* <= 2.2) and t* = g t / U never would.

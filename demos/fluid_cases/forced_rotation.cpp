@@ -29,18 +29,18 @@
 // position in their cells, which the rotation never changes and which moves the 3D moment by up to
 // 0.013 at 12-16 cells per chord (docs/validation/forced-rotation.md, "Where the tips sit in
 // their cell").
-// Coefficients as qs-models.md section 2 with the wind w = +X: C_D = F_x / (q A),
+// Coefficients as docs/models/static-coefficients.md with the wind w = +X: C_D = F_x / (q A),
 // C_L = F_y / (q A) (lift along Z x w = +Y), C_M = M_z / (q A L), q = rho U^2 / 2, A = L W
 // (2D: A = L per unit depth), and the side force C_S = F_z / (q A) (0 in 2D and while the flow
 // keeps its mirror symmetry in Z). forces.csv holds t, cd, cl, cm, cs per step. Means and rms
-// (sqrt of the mean square, which includes the mean, as qs-models.md section 4) are time averages
+// (sqrt of the mean square, which includes the mean, as docs/models/static-coefficients.md) are time averages
 // over whole rotations after the transient ones, C_S's among them (cs_mean, cs_rms); a single run
 // also reports the mean C_M of each measured rotation (cm_per_rotation) and the standard error of
 // their mean (cm_mean_stderr), the scatter the sign of C_M must be read against, and
 // phase.csv / forced_rotation_phase.png: the window means of C_D, C_L, C_M in --phase-bins
 // (default 12) equal bins of the angle of attack alpha = omega t mod 180 deg, the angle from the
 // wind (+X) to the chord (0 edge-on at t = 0, 90 broadside), as the seed's Fig. 9 plots them.
-// The sweep also writes coefficients.csv in the qs-models.md section 4 table format, where the
+// The sweep also writes coefficients.csv in the docs/models/static-coefficients.md table format, where the
 // mean lift is the Magnus-sense magnitude (CL_mean = -s C_L,mean with s = sgn omega = +1) and
 // the mean moment is s C_M,mean.
 // A single run with --checkpoint-every K writes DIR/checkpoint.bin (atomically) every K steps: the
@@ -458,7 +458,7 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	std::vector<std::vector<double>> table, signedRows;
 	for (const RotationResult& r : runs)
 	{
-		// qs-models.md section 4 columns (s = sgn omega = +1 here)
+		// docs/models/static-coefficients.md columns (s = sgn omega = +1 here)
 		table.push_back({r.omegaStar, r.cdMean, -r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms});
 		signedRows.push_back({r.omegaStar, r.cdMean, r.clMean, r.cmMean, r.cdRms, r.clRms, r.cmRms, r.csMean, r.csRms,
 		                      r.cycles, double(r.steps), r.cmStdErr});
@@ -505,8 +505,8 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	result.setRaw("sweep", arr + "]");
 }
 
-// wb_fluid free-rotation: the same plate, free to turn about its fixed span axis (fluid-benchmarks.md
-// C.6, "free rotation about a fixed axis"). The solid obeys I dw/dt = M_z, with M_z the
+// wb_fluid free-rotation: the same plate, free to turn about its fixed span axis (Iversen
+// 1979, "free rotation about a fixed axis"). The solid obeys I dw/dt = M_z, with M_z the
 // hydrodynamic torque about the centroid (forcing plus internal-fluid part) and I = I* rho L^4 W
 // (W = L in 3D, unit depth in 2D). Each step uses the angular velocity set after the previous
 // one (explicit coupling, stable while the fluid's added inertia, about pi rho L^4 W / 128, stays

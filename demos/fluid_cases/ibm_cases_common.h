@@ -104,7 +104,7 @@ inline double mean(const std::vector<double>& x, std::size_t i0 = 0)
 	return x.size() > i0 ? s / double(x.size() - i0) : std::nan("");
 }
 
-// root mean square sqrt(mean(x^2)) over [i0, end) (the "rms" of qs-models.md section 4, which
+// root mean square sqrt(mean(x^2)) over [i0, end) (the "rms" of docs/models/static-coefficients.md, which
 // includes the mean: Crms^2 = Cbar^2 + variance)
 inline double rms(const std::vector<double>& x, std::size_t i0 = 0)
 {
@@ -207,7 +207,7 @@ inline int wholeCells(const std::string& option, double chords, int n)
 }
 
 // --ti I and --tl S of the tunnel cases: synthetic inflow turbulence of intensity I (every
-// component, u'_rms / U) and longitudinal integral scale S L (f3's random-Fourier-mode generator,
+// component, u'_rms / U) and longitudinal integral scale S L (the random-Fourier-mode generator of docs/models/inflow_turbulence.md,
 // docs/models/inflow_turbulence.md), modes down to 3 dx. The seed's inlet has I = 1 % at a 0.02 L
 // scale, below these grids; the default scale is 0.5 L. Returns null for I = 0 (uniform inflow).
 // The generator is a pure function of (x, t); a case that checkpoints adds its checkpointHook(),

@@ -10,11 +10,11 @@
 //
 // L = W = 1 m, U = 1 m/s, nu = U L / Re, the plate normal along +X (the wind), centred at the
 // origin; box x in [-4, length - 4] L, y in [-height/2, height/2] L, z likewise with width.
-// Inflow: U plus synthetic turbulence of intensity ti and integral scale tl L (f3's
-// random-Fourier-mode generator); ti = 0 gives a uniform inflow, and then the mirror-symmetric
+// Inflow: U plus synthetic turbulence of intensity ti and integral scale tl L (the
+// random-Fourier-mode generator of docs/models/inflow_turbulence.md); ti = 0 gives a uniform inflow, and then the mirror-symmetric
 // set-up keeps a symmetric, non-shedding wake (low drag).
-// Reference: Cd 1.17-1.18 (Hoerner 1965, thin square plate, high Re; fluid-benchmarks.md C.5);
-// OpenFOAM coarse URANS on the same problem 1.31 (fluid-benchmarks.md B.5). 2D strip: Cd about
+// Reference: Cd 1.17-1.18 (Hoerner 1965, thin square plate, high Re);
+// OpenFOAM coarse URANS on the same problem 1.31 (docs/validation/plate.md). 2D strip: Cd about
 // 1.9-2.0 in experiment, 2D simulations overpredict (2.4-2.9, Najjar & Vanka 1995).
 // Figures: cd_mean (time mean for t >= t-avg), cl_mean, cs_mean (side force), cd_rms and
 // plate_forces.png, forces.csv.

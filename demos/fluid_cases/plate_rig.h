@@ -70,7 +70,7 @@ struct PlateRig
 	std::shared_ptr<InflowTurbulence> turbulence;  // --ti > 0 only
 	std::unique_ptr<ImmersedBoundary> ibm;
 	int id = -1;
-	// C_D, C_L, C_M of the last step's loads (qs-models.md section 2 with w = +X)
+	// C_D, C_L, C_M of the last step's loads (docs/models/static-coefficients.md with w = +X)
 	std::array<double, 3> coefficients() const
 	{
 		const BodyLoads& Ld = ibm->loads(id);

@@ -1,4 +1,4 @@
-// wb_fluid taylor-green: the Taylor-Green vortex (fluid-benchmarks.md C.1).
+// wb_fluid taylor-green: the Taylor-Green vortex (Taylor & Green 1937; Brachet et al. 1983).
 //   2D (--dim 2, default): [0, 2 pi]^2 periodic, U = 1, k = 1, nu = 1/Re; error_l2 against the
 //      exact decay u = -cos x sin y F(t), v = sin x cos y F(t), F = exp(-2 nu t), at --t-end.
 //   3D (--dim 3): Brachet et al. (1983) Re 1600 case, u = sin x cos y cos z, v = -cos x sin y cos z,

@@ -1,4 +1,4 @@
-// windborne fluid: FFT Poisson solver (fluid-benchmarks.md section E: the CaNS route), and the
+// windborne fluid: FFT Poisson solver (the route of CaNS, Costa 2018), and the
 // FFT Helmholtz solve of the implicit viscosity.
 #include "poisson.h"
 

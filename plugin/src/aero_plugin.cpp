@@ -269,12 +269,12 @@ int AeroPlugin::addBody(btRigidBody* body, const BodyShape& shape, ForceModel* m
 		throw;
 	}
 	++m_nextId;
-	// gyroscopic treatment (bullet-notes 2.3)
+	// gyroscopic treatment (third_party_notes/bullet.md)
 	if (m_def.gyroscopic == Gyroscopic::TorqueFreeRk4)
 		body->setFlags(body->getFlags() & ~kGyroFlags);
 	else
 		body->setFlags((body->getFlags() & ~kGyroFlags) | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY);
-	// a sleeping body ignores impulses (bullet-notes 2.6)
+	// a sleeping body ignores impulses (third_party_notes/bullet.md)
 	body->forceActivationState(DISABLE_DEACTIVATION);
 
 	m_entries.push_back(e);
@@ -335,7 +335,7 @@ void AeroPlugin::install(btDiscreteDynamicsWorld* world)
 		registry()[world] = this;
 	}
 	m_world = world;
-	// the single pre-tick slot and the shared user-info pointer (bullet-notes 1.3)
+	// the single pre-tick slot and the shared user-info pointer (third_party_notes/bullet.md)
 	world->setInternalTickCallback(&AeroPlugin::preTick, this, true);
 	world->addAction(this);
 }

@@ -68,7 +68,7 @@ btVector3 BodyShape::inertia(double mass) const
 		const double R = radius(), I = 0.4 * mass * R * R;
 		return btVector3(I, I, I);
 	}
-	// solid cuboid about its centroid (qs-models.md section 1 for the plate)
+	// solid cuboid about its centroid (docs/models/conventions.md for the plate)
 	const double a = extent_P.x(), b = extent_P.y(), c = extent_P.z();
 	return btVector3(mass * (b * b + c * c) / 12.0, mass * (a * a + c * c) / 12.0, mass * (a * a + b * b) / 12.0);
 }

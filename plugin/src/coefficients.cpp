@@ -15,7 +15,7 @@ namespace wb {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-const char* const kEstimateSource = "ESTIMATE (qs-models.md section 4 defaults)";
+const char* const kEstimateSource = "ESTIMATE (docs/models/static-coefficients.md defaults)";
 
 // the integrand of Cbar_Ds / C_N90 over a quarter turn: C_N(a)/C_N90 * sin a
 double quarterDrag(double a)

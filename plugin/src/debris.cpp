@@ -102,7 +102,7 @@ Debris::Debris(const DebrisDef& def) : m_def(def)
 	btTransform X_WP(def.q_WP.normalized(), def.x_WP);
 	m_motionState = std::make_unique<btDefaultMotionState>(X_WP);
 
-	// the exact inertia is passed explicitly (bullet-notes 2.4), never left to the shape
+	// the exact inertia is passed explicitly (third_party_notes/bullet.md), never left to the shape
 	btRigidBody::btRigidBodyConstructionInfo info(m_mass, m_motionState.get(), m_shape.get(), m_inertia_P);
 	info.m_linearDamping = 0;
 	info.m_angularDamping = 0;
@@ -112,13 +112,13 @@ Debris::Debris(const DebrisDef& def) : m_def(def)
 	m_body = std::make_unique<btRigidBody>(info);
 	m_body->setDamping(0, 0);
 
-	// a sleeping body ignores impulses (bullet-notes 2.6)
+	// a sleeping body ignores impulses (third_party_notes/bullet.md)
 	m_body->forceActivationState(DISABLE_DEACTIVATION);
 
 	if (def.ccd)
 	{
 		// Bullet sweeps a sphere of this radius along the centroid's translation when the
-		// centroid moves more than the threshold in one substep (bullet-notes 2.7). The threshold
+		// centroid moves more than the threshold in one substep (third_party_notes/bullet.md). The threshold
 		// is half the smallest extent (for a plate, half its thickness): below that the discrete
 		// test cannot step over the body's own half-size, above it a thin body may tunnel. The
 		// radius is kept below the smallest half extent (90 %) so that the sphere lies inside the

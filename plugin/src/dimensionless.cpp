@@ -64,7 +64,7 @@ double kScaledTime(double K, double t, double U, double g)
 
 double linFit(double T)
 {
-	// Lin et al. (2006), four-term form (qs-models.md section 6)
+	// Lin et al. (2006), four-term form (docs/validation/sweep.md)
 	const double T2 = T * T;
 	return T2 * (0.456 + T * (-0.148 + T * (0.024 - 0.0014 * T)));
 }

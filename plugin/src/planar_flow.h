@@ -1,5 +1,5 @@
 // windborne (private): the in-plane relative wind and angle of attack of the 2D models
-// (qs-models.md section 2), and the load from 2D coefficients.
+// (docs/models/static-coefficients.md), and the load from 2D coefficients.
 #ifndef WINDBORNE_PLANAR_FLOW_H
 #define WINDBORNE_PLANAR_FLOW_H
 

@@ -26,7 +26,7 @@ PlateCoefficients Qs2Model::coefficientsSinCos(double sinA, double cosA, double 
 	PlateCoefficients c;
 	// Eq 26: sin(2a - pi/2) = -cos 2a
 	c.cd = r.cd_mean - r.cd_amp * cos2a;
-	// Eq 27 with the Magnus-sense mean lift (qs-models.md section 4)
+	// Eq 27 with the Magnus-sense mean lift (docs/models/static-coefficients.md)
 	c.cl = -s * r.cl_mean + r.cl_amp * sin2a;
 	// Eq 28
 	c.cm = s * r.cm_mean - r.cm_amp * sin2a;

@@ -1,4 +1,4 @@
-// windborne (private): the static vector-form load of qs-models.md section 3 with the
+// windborne (private): the static vector-form load of docs/models/static-coefficients.md with the
 // intermediate quantities QS3D reuses (one pass, no repeated square roots).
 #ifndef WINDBORNE_STATIC_LOAD3D_H
 #define WINDBORNE_STATIC_LOAD3D_H

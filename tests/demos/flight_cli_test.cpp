@@ -102,7 +102,7 @@ TEST(FlightCli, DefaultRunCsvHeaderAndInitialState)
 	EXPECT_EQ(be32(20), 900u);
 }
 
-// The load of the t = 0 row is the QS2 load of the plate at rest (qs-models.md section 5, Eqs 26-28
+// The load of the t = 0 row is the QS2 load of the plate at rest (docs/models/qs2.md, Eqs 26-28
 // with the section-4 ESTIMATE defaults at omega* = 0): alpha = alpha0 = +30 deg (theta0 = -30 deg,
 // beta = 0), q = rho U^2 / 2 = 245 Pa,
 // C_D = 0.63 - sqrt(2) 0.41 cos(2 alpha), C_L = sqrt(2) 0.49 sin(2 alpha), C_M = -sqrt(2) 0.0625 sin(2 alpha).
@@ -133,7 +133,7 @@ TEST(FlightCli, FirstRowLoadIsTheQs2LoadOfTheInitialState)
 	EXPECT_NEAR(f.csv.rows.back()[T], 0.01, 1e-12);
 }
 
-// Summary keys and values: the reference plate's groups (qs-models.md section 1: K = 8.33,
+// Summary keys and values: the reference plate's groups (docs/models/conventions.md: K = 8.33,
 // Fr_L = 6.39, D = 11.99), flight_time = impact t, and the impact energy and momentum equal
 // m |v|^2 / 2 + w.I w / 2 and m |v| of the CSV row at the impact time.
 TEST(FlightCli, SummaryIsPhysicallyConsistent)
@@ -223,7 +223,7 @@ TEST(FlightCli, BallisticFallTimeMatchesClosedForm)
 	}
 }
 
-// Tachikawa similarity through the tool (qs-models.md section 1): a plate 4 times larger in every
+// Tachikawa similarity through the tool (docs/models/conventions.md): a plate 4 times larger in every
 // length, in a wind 2 times faster (same Fr_L), 64 times heavier (same K and D), released 4 times
 // higher with a step 2 times longer, flies the same dimensionless flight: the summary's groups,
 // t*, Kx* and Kt* at landing and omega* agree to rounding.
@@ -454,7 +454,7 @@ TEST(FlightCli, InitialVelocityAndSpinGiveTheProjectile)
 	}
 }
 
-// --gravity G: the world's gravity is (0, -G, 0) and the groups use it (qs-models.md section 1:
+// --gravity G: the world's gravity is (0, -G, 0) and the groups use it (docs/models/conventions.md:
 // K = rho U^2 A / (2 m G), Fr_L = U / sqrt(G L), t* = G t / U)
 TEST(FlightCli, GravityOptionSetsTheFallAndTheGroups)
 {

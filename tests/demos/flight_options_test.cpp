@@ -162,7 +162,7 @@ TEST(FlightOptions, ValidationNamesTheOption)
 
 // flight.h: V_t = sqrt(2 m g / (rho A C_D,ref)), V_max = min(sqrt(W0^2 + 2 g H), max(W0, V_t)),
 // omega_max = max(4 V_max / L, omega_spin), dt_max = (pi/4) / omega_max; C_D,ref = Cbar_D(0) =
-// 0.63 with the ESTIMATE defaults (Cbar_D grows with omega*, qs-models.md section 4).
+// 0.63 with the ESTIMATE defaults (Cbar_D grows with omega*, docs/models/static-coefficients.md).
 TEST(StepBound, ClosedFormsOfTheBound)
 {
 	FlightConfig c;  // reference plate, U = 20 m/s, H = 10 m

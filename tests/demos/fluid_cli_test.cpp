@@ -236,7 +236,7 @@ TEST(FluidCli, ForcedRotationPerRotationMoments)
 	const auto bad = runTool("wb_fluid", {"forced-rotation", "--dim", "2", "--n", "6", "--phase-bins", "1", "--out", dir.file("bad")}, dir);
 	EXPECT_EQ(bad.exitCode, 2);
 	EXPECT_NE(bad.err.find("--phase-bins = 1 is out of range: must be in [2, 360]"), std::string::npos) << bad.err;
-	// a negative transient used to reach the solver as a negative step
+	// a negative transient is refused before it can reach the solver as a negative step
 	const auto neg = runTool("wb_fluid", {"forced-rotation", "--dim", "2", "--n", "6", "--transient", "-1", "--out", dir.file("neg")}, dir);
 	EXPECT_EQ(neg.exitCode, 2);
 	EXPECT_NE(neg.err.find("--transient = -1 is out of range: must be >= 0 (rotations)"), std::string::npos) << neg.err;
@@ -511,7 +511,7 @@ TEST(FluidCli, ForcedRotationInflowTurbulence)
 	EXPECT_NE(r.err.find("--ti = -0.1 is out of range: must be in [0, 1]"), std::string::npos) << r.err;
 }
 
-// free rotation about the span axis (fluid-benchmarks.md C.6), 2D L/12 in a 10 L x 6 L box with
+// free rotation about the span axis (Iversen 1979), 2D L/12 in a 10 L x 6 L box with
 // central advection, no edge retraction and a no-slip plate (--advection central --retraction 0 --wall no-slip), where the forced-rotation
 // mean moment crosses zero at omega* = 0.66 (C_M +0.022 at 0.3, +0.007 at 0.6, -0.010 at 0.75,
 // -0.031 at 0.9; measured with wb_fluid forced-rotation --sweep 1 in the same box): a heavy plate (I* = 2) started below the zero speeds up, one started above slows down,

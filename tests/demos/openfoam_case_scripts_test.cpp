@@ -197,7 +197,7 @@ TEST(OpenFoamCaseScripts, ReduceLoadsGivesTheClosedFormMeans)
 	EXPECT_FALSE(std::filesystem::exists(bad.file("n/summary.json")));
 }
 
-// sweep.sh turns the reduced cases into the qs-models.md section 4 table (the lift as its
+// sweep.sh turns the reduced cases into the docs/models/static-coefficients.md table (the lift as its
 // Magnus-sense magnitude), which the plugin's table reader accepts as it is.
 TEST(OpenFoamCaseScripts, SweepWritesATableThePluginReads)
 {

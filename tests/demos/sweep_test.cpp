@@ -1,5 +1,5 @@
 // wb_sweep run as a user would: the 36 per-flight CSVs, the summary's structure, the reference
-// fits against their closed forms (qs-models.md section 6), and statistics recomputed from the
+// fits against their closed forms (docs/validation/sweep.md), and statistics recomputed from the
 // written files.
 #include <gtest/gtest.h>
 
@@ -26,10 +26,10 @@ using testing_tools::ToolRun;
 
 constexpr double kG = 9.81;
 
-// Lin, Letchford & Holmes (2006), four-term form (qs-models.md section 6)
+// Lin, Letchford & Holmes (2006), four-term form (docs/validation/sweep.md)
 double lin(double T) { return 0.456 * T * T - 0.148 * T * T * T + 0.024 * std::pow(T, 4) - 0.0014 * std::pow(T, 5); }
 
-// the seed's Eq 24 with its Table 1 coefficients (qs-models.md section 6)
+// the seed's Eq 24 with its Table 1 coefficients (docs/validation/sweep.md)
 double eq24(double T)
 {
 	const double C[5] = {0.0174, 0.0666, 0.6404, 0.0861, 0.0030}, D[5] = {1.0, 0.9675, 0.5874, 0.0926, 0.0034};
@@ -43,7 +43,7 @@ double eq24(double T)
 
 TEST(Sweep, ReferenceFitsMatchPublishedValues)
 {
-	// qs-models.md section 6: Eq 24 gives 1.135 at T = 2, 3.192 at 4, 7.275 at 8
+	// docs/validation/sweep.md: Eq 24 gives 1.135 at T = 2, 3.192 at 4, 7.275 at 8
 	EXPECT_NEAR(eq24(2), 1.135, 5e-4);
 	EXPECT_NEAR(eq24(4), 3.192, 5e-4);
 	EXPECT_NEAR(eq24(8), 7.275, 5e-4);

@@ -27,7 +27,7 @@ struct Means
 	double cd = 0.0, cl = 0.0, cm = 0.0;
 };
 
-// cycle means of C_D, C_L, C_M (qs-models.md section 2 conventions, wind +X, omega > 0 about +Z)
+// cycle means of C_D, C_L, C_M (docs/models/static-coefficients.md conventions, wind +X, omega > 0 about +Z)
 Means spin(double omegaStar, int n, double transientCycles, double cycles)
 {
 	const double L = 1.0, U = 1.0;
@@ -98,7 +98,7 @@ TEST(ForcedRotation, StripAtL10CentralNoSlipDrivesAtOmegaStar04AndBrakesAt12)
 	            slow.cm, fast.cd, fast.cl, fast.cm);
 	EXPECT_GT(slow.cm, 0.0);
 	EXPECT_LT(fast.cm, 0.0);
-	// mean lift in the Magnus sense (qs-models.md section 4): downward for a counter-clockwise
+	// mean lift in the Magnus sense (docs/models/static-coefficients.md): downward for a counter-clockwise
 	// spin in a wind along +X, clearly so above autorotation
 	EXPECT_LT(fast.cl, -0.1);
 	// drag of the order of the plate's broadside and edgewise average, both runs

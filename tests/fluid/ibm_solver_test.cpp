@@ -386,7 +386,7 @@ TEST(IbmSolver, CheckpointRestartIsBitForBit)
 
 // coarse cylinder at Re 100 (D/dx = 10, 16 x 12 D box, 6 % blockage): vortex shedding with a
 // Strouhal number and mean drag near the unconfined references St 0.164-0.167 and Cd 1.33-1.35
-// (fluid-benchmarks.md C.3). Loose bounds for the coarse grid; the full-resolution numbers are
+// (Park, Kwon & Choi 1998; Williamson 1996). Loose bounds for the coarse grid; the full-resolution numbers are
 // in docs/validation/cylinder.md.
 TEST(IbmSolver, CoarseCylinderShedsAtTheRightStrouhalNumber)
 {

@@ -31,7 +31,7 @@ bool bitEqual(const Field& a, const Field& b)
 }  // namespace
 
 // Lid-driven cavity, Re 100, 32^2, to steady state, against Ghia, Ghia & Shin (1982) Table I/II
-// (fluid-benchmarks.md C.2). Measured: 0.0021 (u) and 0.0084 (v), the same as at 64^2, so the
+// (Ghia, Ghia & Shin 1982). Measured: 0.0021 (u) and 0.0084 (v), the same as at 64^2, so the
 // residual is dominated by Ghia's own ~1 % (129^2) error; tolerance 0.015 leaves margin for that
 // and still catches any real defect (a first-order or mis-staggered scheme is off by > 0.03).
 TEST(Cavity, Re100Coarse32AgainstGhia)

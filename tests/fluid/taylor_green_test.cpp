@@ -1,4 +1,4 @@
-// Taylor-Green vortex: second-order convergence and energy decay (fluid-benchmarks.md C.1).
+// Taylor-Green vortex: second-order convergence and energy decay (Taylor & Green 1937).
 #include "fluid_test_util.h"
 
 #include <gtest/gtest.h>
@@ -72,7 +72,7 @@ TEST(TaylorGreen, SecondOrderConvergence2d)
 
 // Kinetic energy decays as exp(-4 nu k^2 t) (k = 1). At 64^2 the discrete Laplacian's eigenvalue
 // of the mode differs from -2 k^2 by (k h)^2 / 12 = 8e-4 relative, so a 0.2 % tolerance on the
-// decay rate (fluid-benchmarks.md F.1 asks for 0.5 %) is both safe and sharp.
+// decay rate (docs/validation/fluid.md accepts 0.1 %) is both safe and sharp.
 TEST(TaylorGreen, EnergyDecayRate2d)
 {
 	const double nu = 0.05, tEnd = 2.0;

@@ -29,7 +29,7 @@ using test::noGround;
 using test::plateAt;
 
 // Semi-implicit Euler with a constant acceleration a from rest-state (x0, v0) after n steps of dt:
-// v_n = v0 + n a dt, x_n = x0 + n dt v0 + a dt^2 n (n + 1) / 2 (bullet-notes 1.2).
+// v_n = v0 + n a dt, x_n = x0 + n dt v0 + a dt^2 n (n + 1) / 2 (third_party_notes/bullet.md).
 btVector3 eulerPosition(const btVector3& x0, const btVector3& v0, const btVector3& a, double dt, int n)
 {
 	return x0 + v0 * (n * dt) + a * (dt * dt * n * (n + 1) / 2.0);
@@ -37,7 +37,7 @@ btVector3 eulerPosition(const btVector3& x0, const btVector3& v0, const btVector
 
 // A constant aerodynamic force under 1 and 4 substeps per stepSimulation gives the closed-form
 // semi-implicit Euler motion with gravity kept (a naive pre-tick applyCentralForce would give
-// k F in substep k, and clearing forces would lose gravity; bullet-notes 1.4, t1).
+// k F in substep k, and clearing forces would lose gravity; third_party_notes/bullet.md).
 TEST(AeroPlugin, ConstantForceClosedFormWithGravityKept)
 {
 	for (int substeps : {1, 4})
@@ -147,7 +147,7 @@ TEST(AeroPlugin, SubstepInvariance)
 }
 
 // A force model computed once per stepSimulation call instead of per substep would not converge
-// with substeps (bullet-notes 1.4, t2). Linear drag plus gravity from rest has the closed form
+// with substeps (third_party_notes/bullet.md). Linear drag plus gravity from rest has the closed form
 // v(t) = v_inf (1 - exp(-c t / m)); the per-substep impulse converges at first order.
 TEST(AeroPlugin, LinearDragConvergesWithSubsteps)
 {
@@ -460,7 +460,7 @@ TEST(AeroPlugin, NoneModelIsBallistic)
 }
 
 
-// The shared user-info pointer (bullet-notes 1.3): a post-tick callback registered later with
+// The shared user-info pointer (third_party_notes/bullet.md): a post-tick callback registered later with
 // user info 0 wipes it, and the plugin must keep working; a second plugin in the same world is refused.
 void noopPostTick(btDynamicsWorld*, btScalar) {}
 
@@ -496,7 +496,7 @@ public:
 	double m_F, m_tOn;
 };
 
-// Sleeping (bullet-notes 2.6, probe t5): a plate resting on the ground for 3 s would fall asleep
+// Sleeping (third_party_notes/bullet.md): a plate resting on the ground for 3 s would fall asleep
 // after 2 s and then ignore impulses. Registered bodies have deactivation disabled, so a gust at
 // t = 3 s lifts the plate with a = F/m - g = g. With the activation state forced back to
 // Bullet's default the same plate sleeps and stays on the ground (the guard matters).

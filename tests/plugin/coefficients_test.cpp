@@ -1,4 +1,4 @@
-// Static flat-plate coefficients (qs-models.md section 3) and the rotating-plate tables (section 4).
+// Static flat-plate coefficients (docs/models/static-coefficients.md) and the rotating-plate tables (section 4).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,7 +16,7 @@ namespace {
 
 using namespace test;  // the helpers of qs_test_util.h
 
-// the worked check of qs-models.md section 3: reference plate at rest, theta = 30 deg, U = 20 m/s
+// the worked check of docs/models/static-coefficients.md: reference plate at rest, theta = 30 deg, U = 20 m/s
 TEST(StaticCoefficients, WorkedCase)
 {
 	const double alpha = wrapAngle(0.0 - deg(30));
@@ -109,7 +109,7 @@ TEST(StaticCoefficients, MirrorSymmetry)
 	}
 }
 
-// Cbar_Ds = 0.631 for C_N90 = 1.17 (qs-models.md section 5), and an independent midpoint sum
+// Cbar_Ds = 0.631 for C_N90 = 1.17 (docs/models/static-coefficients.md), and an independent midpoint sum
 TEST(StaticCoefficients, MeanStaticDrag)
 {
 	EXPECT_NEAR(meanStaticDrag(1.17), 0.631, 0.0005);

@@ -1,4 +1,4 @@
-// Dimensionless groups (qs-models.md section 1) and the empirical fits (section 6).
+// Dimensionless groups (docs/models/conventions.md) and the empirical fits (section 6).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +10,7 @@ namespace wb {
 namespace {
 
 // the seed's reference plate: L = W = 1 m, t = 0.0254 m, m = 3 kg, U = 20 m/s, rho = 1.225
-// -> K = 8.33, Fr_L = 6.39, D = 11.99 (qs-models.md section 1)
+// -> K = 8.33, Fr_L = 6.39, D = 11.99 (docs/models/conventions.md)
 TEST(Dimensionless, ReferencePlate)
 {
 	EXPECT_EQ(kGravity, 9.81);
@@ -49,7 +49,7 @@ TEST(Dimensionless, Validation)
 }
 
 // seed Eq 24 with Table 1: T = 2 -> 1.135, 4 -> 3.192, 8 -> 7.275, 20 -> 18.52 (within 0.5 %),
-// slope -> C5/D4 = 0.882 (qs-models.md section 6)
+// slope -> C5/D4 = 0.882 (docs/validation/sweep.md)
 TEST(EmpiricalFits, Eq24PublishedValues)
 {
 	EXPECT_NEAR(eq24Fit(2), 1.135, 0.005 * 1.135);

@@ -1,6 +1,6 @@
 // The plugin's torque-free rotation (Gyroscopic::TorqueFreeRk4) against an RK4 reference of the
 // Euler equations, and Bullet's default implicit gyroscopic term for comparison.
-// Bullet 3.24 internals, verified (bullet-notes 2.3, probe t3): plate 1.0 x 0.5 x 0.01 m, 1 kg,
+// Bullet 3.24 internals, verified (third_party_notes/bullet.md): plate 1.0 x 0.5 x 0.01 m, 1 kg,
 // spinning about its intermediate axis at 5 rad/s with a 0.01 rad/s perturbation, torque-free:
 // the reference flips 7 times in 30 s, first at 2.283 s; Bullet's implicit term loses 19 % of
 // the energy in 30 s at dt = 1/240 s.
@@ -150,7 +150,7 @@ TEST(Gyroscopic, TennisRacketFlipMatchesRk4Reference)
 {
 	const double I[3] = {(0.01 * 0.01 + 0.25) / 12, (1.0 + 0.25) / 12, (1.0 + 0.01 * 0.01) / 12};
 	const History ref = reference(I, kW0, 30.0, 1e-4);
-	// the t3 reference (bullet-notes 2.3): 7 flips, the first at 2.283 s
+	// the t3 reference (third_party_notes/bullet.md): 7 flips, the first at 2.283 s
 	ASSERT_EQ(ref.flips.size(), 7u);
 	EXPECT_NEAR(ref.flips[0], 2.283, 0.002);
 	EXPECT_NEAR(ref.energyEnd / ref.energy0, 1.0, 1e-12);
@@ -185,7 +185,7 @@ TEST(Gyroscopic, BulletImplicitLosesEnergy)
 }
 
 // Spin about the minor axis is stable: the RK4 update keeps the small wobble bounded and does
-// not damp it away (the implicit term damps it to 0, bullet-notes 2.3).
+// not damp it away (the implicit term damps it to 0, third_party_notes/bullet.md).
 TEST(Gyroscopic, MinorAxisWobbleIsKept)
 {
 	const double w0[3] = {5.0, 0.05, 0.05};

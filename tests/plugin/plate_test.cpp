@@ -12,7 +12,7 @@
 namespace wb {
 namespace {
 
-// The exact solid-cuboid inertia (qs-models.md section 1), worked by hand for 1.0 x 0.5 x 0.01 m,
+// The exact solid-cuboid inertia (docs/models/conventions.md), worked by hand for 1.0 x 0.5 x 0.01 m,
 // 1 kg (chord L = 1.0 along body x, span W = 0.5 along body z, thickness along body y):
 // Ixx = (0.01^2 + 0.5^2)/12, Iyy = (1^2 + 0.5^2)/12, Izz = (1^2 + 0.01^2)/12.
 TEST(Plate, InertiaIsTheExactCuboidFormula)
@@ -42,7 +42,7 @@ TEST(Plate, InertiaIsTheExactCuboidFormula)
 	EXPECT_NEAR(he.z(), 0.25, 1e-15);
 }
 
-// The seed's reference plate: D = m L^2 / Izz = 11.99 (qs-models.md section 1).
+// The seed's reference plate: D = m L^2 / Izz = 11.99 (docs/models/conventions.md).
 TEST(Plate, ReferencePlateInertiaRatio)
 {
 	const PlateDef def = defaultPlateDef();
@@ -180,7 +180,7 @@ TEST(Plate, ValidationNamesFieldValueAndRange)
 }
 
 
-// CCD (bullet-notes 2.7): a plate falling flat at 60 m/s onto a 5 cm slab moves 1 m per 1/60 s
+// CCD (third_party_notes/bullet.md): a plate falling flat at 60 m/s onto a 5 cm slab moves 1 m per 1/60 s
 // step and tunnels through with discrete detection; with the plate's CCD settings it is stopped.
 TEST(Plate, CcdStopsTunnellingThroughAThinSlab)
 {

@@ -1,4 +1,4 @@
-// QS1 (Kordi & Kopp 2009a decomposition, seed Eqs 4-5; qs-models.md section 5).
+// QS1 (Kordi & Kopp 2009a decomposition, seed Eqs 4-5; docs/models/qs1.md).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,7 +23,7 @@ TEST(Qs1Model, RegistryFacts)
 	EXPECT_NEAR(m.meanStaticDrag(), kCbarDs, 1e-6);
 }
 
-// worked case of qs-models.md section 3 at rest: the static values, with C_D offset by
+// worked case of docs/models/static-coefficients.md at rest: the static values, with C_D offset by
 // Cbar_D(0) - Cbar_Ds (s = 0 at rest, so lift and moment are static)
 TEST(Qs1Model, WorkedCaseAtRest)
 {

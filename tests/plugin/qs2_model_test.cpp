@@ -1,4 +1,4 @@
-// QS2 (seed Eqs 26-29, qs-models.md section 5): closed forms, symmetry, cycle statistics.
+// QS2 (seed Eqs 26-29, docs/models/qs2.md): closed forms, symmetry, cycle statistics.
 #include <gtest/gtest.h>
 
 #include <cmath>

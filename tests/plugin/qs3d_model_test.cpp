@@ -1,4 +1,4 @@
-// QS3D, the 6DOF generalisation of QS1 (qs-models.md section 5).
+// QS3D, the 6DOF generalisation of QS1 (docs/models/qs3d.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

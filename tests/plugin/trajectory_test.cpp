@@ -2,7 +2,7 @@
 // integrations of the same equations written in this test: first-order convergence, free
 // autorotation, Tachikawa similarity.
 //
-// The QS2 equations are restated here from qs-models.md sections 2, 4 and 5 (the project's model
+// The QS2 equations are restated here from docs/models/static-coefficients.md and qs2.md (the project's model
 // specification; the seed's Eqs 26-29 with signs restored), independently of plugin/src.
 #include <gtest/gtest.h>
 
@@ -22,7 +22,7 @@ namespace {
 constexpr double kG = 9.81;
 constexpr double kRho = 1.225;
 
-// ---- QS2, restated (qs-models.md) -------------------------------------------------------------
+// ---- QS2, restated (docs/models/qs2.md) ----------------------------------------------------
 struct Qs2Load {
 	double Fx, Fy, Mz;
 };
@@ -123,7 +123,7 @@ test::WorldTestOptions flightOptions()
 	return o;
 }
 
-// the seed's reference plate (qs-models.md section 1) starting at rest at alpha0
+// the seed's reference plate (docs/models/conventions.md) starting at rest at alpha0
 PlateDef referencePlate(double alpha0, double y0)
 {
 	PlateDef def;  // 1 x 1 x 0.0254 m, 3 kg
@@ -255,7 +255,7 @@ TEST(Trajectory, Qs2FreeAutorotationSettlesAtIversenRate)
 	}
 }
 
-// Tachikawa similarity (qs-models.md section 1): same K, Fr_L, D and alpha0 give the same
+// Tachikawa similarity (docs/models/conventions.md): same K, Fr_L, D and alpha0 give the same
 // x*(t*), y*(t*) and theta(t*), with x* = g x / U^2 and t* = g t / U.
 // Plate A is the reference plate in 20 m/s; plate B has chord s L. Keeping K = rho U^2 A / (2 m g),
 // Fr_L = U / sqrt(g L) and D = m L^2 / Izz needs U ~ sqrt(s), thickness ~ s, m ~ U^2 L^2 ~ s^3,
@@ -321,7 +321,7 @@ TEST(Trajectory, Qs2TachikawaSimilarity)
 
 // Full flights of three seed initial angles (autorotation 30 deg, transition 55 deg, flutter 90
 // deg) with the project's QS2 equal the restated QS2 of this file: the registry model implements
-// qs-models.md as written.
+// docs/models/qs2.md as written.
 TEST(Trajectory, Qs2MatchesRestatedSpecification)
 {
 	const std::unique_ptr<ForceModel> qs2 = makeForceModel("qs2");
@@ -337,7 +337,7 @@ TEST(Trajectory, Qs2MatchesRestatedSpecification)
 	}
 }
 
-// QS3D in planar motion equals QS1 to rounding (qs-models.md section 5): a 6DOF QS3D plate
+// QS3D in planar motion equals QS1 to rounding (docs/models/qs3d.md): a 6DOF QS3D plate
 // started in the XY plane with no out-of-plane perturbation against a 3DOF QS1 plate, 2 s.
 TEST(Trajectory, Qs3dEqualsQs1InPlanarFlight)
 {

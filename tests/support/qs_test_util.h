@@ -48,7 +48,7 @@ inline void expectSamePlanarCoefficients(const AeroLoad& a, const PlateGeometry&
 	EXPECT_NEAR(a.M_W.z() / (q1 * g1.length), b.M_W.z() / (q2 * g2.length), tol);
 }
 
-// The ESTIMATE fits of the rotating-plate means, qs-models.md section 4, written out independently
+// The ESTIMATE fits of the rotating-plate means, docs/models/static-coefficients.md, written out independently
 // of the library; w = |omega*| [-].
 inline double cbarD(double w) { return 0.63 + 0.60 * (1 - std::exp(-w / 0.6)); }
 inline double cbarL(double w) { return 0.90 * (1 - std::exp(-w / 0.4)); }

@@ -171,7 +171,7 @@ public:
 	{
 		for (int i = 0; i < n; ++i) step(dt);
 	}
-	// Bullet's fixed-substep form; throws if Bullet would drop simulated time (bullet-notes 1.1).
+	// Bullet's fixed-substep form; throws if Bullet would drop simulated time (third_party_notes/bullet.md).
 	int stepFixed(double timeStep, int maxSubSteps, double fixedTimeStep)
 	{
 		const int k = m_world.stepSimulation(timeStep, maxSubSteps, fixedTimeStep);

@@ -22,7 +22,7 @@ fluid pushes no buoyancy on the plate; the sixDoF gravity is g_eff = g (1 - rho_
 
 Coupling: the plate's added mass (broadside, pi l^2 rho_f / 4) is about 2.3 times its own mass, so
 the sixDoF acceleration is under-relaxed (default 0.4) with 3 outer PIMPLE correctors moving the
-mesh each time (fluid-benchmarks.md B.4: 0.7 with 2 correctors went unstable).
+mesh each time (docs/validation/falling-plate-openfoam.md: 0.7 oscillates and grows).
 
 The case's numbers are also written to DIR/case.txt (one "key value" a line).
 """

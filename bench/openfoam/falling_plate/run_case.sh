@@ -22,7 +22,7 @@ done
 command -v overPimpleDyMFoam >/dev/null || { echo "run_case.sh: overPimpleDyMFoam is not on PATH (apt-get install openfoam)" >&2; exit 2; }
 [ -f "$DIR/case.txt" ] || { echo "run_case.sh: $DIR/case.txt is missing: write the case with make_case.py first" >&2; exit 2; }
 export WM_PROJECT_DIR=${WM_PROJECT_DIR:-/usr/share/openfoam}
-# the MPI build of the decomposition libraries before the serial stubs (fluid-benchmarks.md B.2)
+# the MPI build of the decomposition libraries before the serial stubs (third_party_notes/openfoam.md)
 export LD_LIBRARY_PATH=/usr/lib/openmpi-system${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}
 HERE=$(cd "$(dirname "$0")" && pwd)
 cd "$DIR"

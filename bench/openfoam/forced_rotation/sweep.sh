@@ -1,6 +1,6 @@
 #!/bin/bash
 # Runs the OpenFOAM forced-rotation reference at several rates and writes the coefficient table in
-# the columns of qs-models.md section 4 (the table wb_fluid forced-rotation --sweep 1 writes):
+# the columns of docs/models/static-coefficients.md (the table wb_fluid forced-rotation --sweep 1 writes):
 #   sweep.sh OUTDIR --omega-list 0.4,0.75,1.2 [make_case.sh options: --dim, --n, --rotations,
 #            --radius, --re] [--np 1|2]
 # Each rate gets its own case OUTDIR/w<omega*>; OUTDIR/coefficients.csv has omega_star, CD_mean,

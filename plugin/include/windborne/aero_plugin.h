@@ -1,6 +1,6 @@
 // windborne: the aerodynamics plugin for a btDiscreteDynamicsWorld.
 //
-// Substep contract (bullet-notes sections 1.2-1.5, 2.3, 2.6):
+// Substep contract (third_party_notes/bullet.md):
 // - When it runs. install() takes the world's single internal PRE-tick callback slot and the
 //   world user-info pointer, and registers the plugin as a btActionInterface. Bullet then calls
 //   applyAerodynamics(dt) at the start of every internal substep, before collision detection and

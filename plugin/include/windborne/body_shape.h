@@ -11,7 +11,7 @@
 namespace wb {
 
 // Plate geometry in its body frame P: body x along the chord L, body y along the thickness t
-// (the plate normal), body z along the span W (qs-models.md section 1).
+// (the plate normal), body z along the span W (docs/models/conventions.md).
 struct PlateGeometry {
 	double length = 1.0;       // chord L [m], body x
 	double width = 1.0;        // span W [m], body z

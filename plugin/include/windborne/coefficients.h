@@ -1,6 +1,6 @@
 // windborne: flat-plate aerodynamic coefficients shared by the quasi-steady models.
 //
-// Static coefficients (qs-models.md section 3): Hoerner's separated-flow normal force scaled to
+// Static coefficients (docs/models/static-coefficients.md): Hoerner's separated-flow normal force scaled to
 // the broadside value C_N90, the Rayleigh/Kirchhoff centre of pressure, and their drag / lift /
 // moment projections in the 2D convention of section 2 (drag along the relative wind w, lift
 // along Z x w, moment about +Z, alpha = wrap(beta - theta)).
@@ -24,7 +24,7 @@ namespace wb {
 constexpr double kCn90Default = 1.17;
 // Relative speeds below this give exactly zero load (no direction can be defined) [m/s].
 constexpr double kMinRelativeSpeed = 1e-12;
-// Floor of V in omega* = omega L / V [m/s] (qs-models.md section 2).
+// Floor of V in omega* = omega L / V [m/s] (docs/models/static-coefficients.md).
 constexpr double kOmegaStarSpeedFloor = 1e-6;
 
 // |cos alpha| at or below this is broadside: the centre-of-pressure offset is taken as zero
@@ -109,7 +109,7 @@ struct RotatingRow {
 };
 
 // Rotating-plate coefficients as functions of |omega*|.
-// Default-constructed: the ESTIMATE fits of qs-models.md section 4 (built from the seed's stated
+// Default-constructed: the ESTIMATE fits of docs/models/static-coefficients.md (built from the seed's stated
 // constraints, not read off its Figs 6-7; factor-2 uncertainty on the lift and moment means):
 //   Cbar_D = 0.63 + 0.60 (1 - exp(-w/0.6)),  Crms_D = sqrt(Cbar_D^2 + 0.41^2)
 //   Cbar_L = 0.90 (1 - exp(-w/0.4)),         Crms_L = sqrt(Cbar_L^2 + 0.49^2)
@@ -136,7 +136,7 @@ public:
 	RotatingSinusoid sinusoidAt(double omegaStar) const;
 	// True for the ESTIMATE defaults (tools print this in their summaries).
 	bool isEstimate() const { return m_rows.empty(); }
-	// "ESTIMATE (qs-models.md section 4 defaults)" or the table's file name.
+	// "ESTIMATE (docs/models/static-coefficients.md defaults)" or the table's file name.
 	const std::string& source() const { return m_source; }
 	const std::vector<RotatingRow>& rows() const { return m_rows; }
 

@@ -1,4 +1,4 @@
-// windborne: the dimensionless groups of plate debris flight (qs-models.md section 1) and the
+// windborne: the dimensionless groups of plate debris flight (docs/models/conventions.md) and the
 // empirical trajectory fits used for validation (section 6). SI units; g = kGravity.
 #ifndef WINDBORNE_DIMENSIONLESS_H
 #define WINDBORNE_DIMENSIONLESS_H

@@ -139,7 +139,7 @@ public:
 // with wb::InputError naming the option.
 struct ForceModelOptions {
 	double cn90 = 1.17;              // broadside normal-force coefficient C_N90 [-]
-	std::string coefficient_file;    // rotating-plate table (qs-models.md section 4); empty: ESTIMATE defaults
+	std::string coefficient_file;    // rotating-plate table (docs/models/static-coefficients.md); empty: ESTIMATE defaults
 	// QS3D only: which spin drives the rotating-plate terms (docs/models/qs3d.md)
 	Qs3dSpinAxis qs3d_spin_axis = Qs3dSpinAxis::Spanwise;
 	std::map<std::string, std::string> values;

@@ -4,7 +4,7 @@
 
 #include <LinearMath/btScalar.h>
 
-// bullet-notes section 3: headers without BT_USE_DOUBLE_PRECISION plus the -float64 libraries
+// third_party_notes/bullet.md: headers without BT_USE_DOUBLE_PRECISION plus the -float64 libraries
 // link at -O0 and then corrupt memory. Link against windborne::plugin (which carries the define).
 static_assert(sizeof(btScalar) == 8, "windborne needs Bullet in double precision: build with "
                                      "BT_USE_DOUBLE_PRECISION and link the -float64 libraries");

@@ -14,7 +14,7 @@ public:
 	explicit Qs1Model(const Qs1Params& p = {});  // validates p
 	std::string name() const override { return "qs1"; }
 	bool planar() const override { return true; }
-	// qs-models.md section 5, s = sgn(omega) [-], w = |omega*|:
+	// docs/models/qs1.md, s = sgn(omega) [-], w = |omega*|:
 	//   C_D = C_Ds(a) - Cbar_Ds + Cbar_D(w),  C_L = C_Ls(a) - s Cbar_L(w),  C_M = C_Ms(a) + s Cbar_M(w).
 	// alpha [rad] angle of attack (section 2); omegaStar = omega L / V [-], signed.
 	PlateCoefficients coefficients(double alpha, double omegaStar) const;

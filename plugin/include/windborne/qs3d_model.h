@@ -1,4 +1,4 @@
-// windborne: QS3D, the project's 6DOF generalisation of QS1 (qs-models.md section 5): the static
+// windborne: QS3D, the project's 6DOF generalisation of QS1 (docs/models/qs3d.md): the static
 // normal force at the centre of pressure plus the rotating-plate mean loads about the spin
 // component normal to the relative wind (docs/models/qs3d.md). In planar motion it equals QS1.
 // Limitation: spin about the plate normal or about the wind axis gets no aerodynamic torque

@@ -13,7 +13,7 @@ enum class Qs3dSpinAxis {
 	// rotating-plate load. Exactly broadside (w parallel to n) every in-plane axis is such an
 	// axis and omega_r = omega - (omega.w) w.
 	Spanwise,
-	// qs-models.md section 5 taken literally: omega_r = omega - (omega.w) w. Spin about the
+	// docs/models/qs3d.md taken literally: omega_r = omega - (omega.w) w. Spin about the
 	// normal then gets a Magnus lift and a driving moment unless the wind is along the normal.
 	WindNormal,
 };
@@ -23,7 +23,7 @@ struct QsParams {
 	// broadside normal-force coefficient C_N90 [-]: 1.17 square plate (Hoerner), 1.98 2D strip;
 	// accepted range (0, 3]
 	double cn90 = kCn90Default;
-	// cycle-mean / rms coefficients of a rotating plate (qs-models.md section 4); default the
+	// cycle-mean / rms coefficients of a rotating plate (docs/models/static-coefficients.md); default the
 	// ESTIMATE fits, replace with a table (RotatingCoefficients::fromCsv)
 	RotatingCoefficients rotating;
 	// QS3D only (ignored by the planar models, where both choices coincide)
