@@ -113,7 +113,7 @@ PlateCoefficients staticCoefficients(double alpha, double cn90)
 
 PlateCoefficients staticCoefficientsSinCos(double sinA, double cosA, double cn90)
 {
-	// section 3: C_Ds = C_N |sin a|, C_Ls = C_N cos a sgn(sin a), C_Ms = -C_N (e/L) sgn(sin 2a)
+	// static projections: C_Ds = C_N |sin a|, C_Ls = C_N cos a sgn(sin a), C_Ms = -C_N (e/L) sgn(sin 2a)
 	const double as = std::fabs(sinA), ac = std::fabs(cosA);
 	const double cn = normalForceCoefficientAbsSin(as, cn90);
 	PlateCoefficients c;
@@ -242,7 +242,7 @@ RotatingValues RotatingCoefficients::at(double omegaStar) const
 	const double w = std::fabs(omegaStar);
 	if (m_rows.empty())
 	{
-		// section 4 ESTIMATE fits: the means, then Crms^2 = Cbar^2 + the constant variance
+		// ESTIMATE fits: the means, then Crms^2 = Cbar^2 + the constant variance
 		RotatingValues r = meansAt(omegaStar);
 		r.cd_rms = std::sqrt(r.cd_mean * r.cd_mean + 0.41 * 0.41);
 		r.cl_rms = std::sqrt(r.cl_mean * r.cl_mean + 0.49 * 0.49);
@@ -279,7 +279,7 @@ RotatingValues RotatingCoefficients::at(double omegaStar) const
 RotatingValues RotatingCoefficients::meansAt(double omegaStar) const
 {
 	if (!m_rows.empty()) return at(omegaStar);
-	// section 4 ESTIMATE means only
+	// ESTIMATE means only
 	const double w = std::fabs(omegaStar), wm = w / 0.75;
 	RotatingValues r;
 	r.cd_mean = 0.63 + 0.60 * (1.0 - std::exp(-w / 0.6));
@@ -293,7 +293,7 @@ RotatingSinusoid RotatingCoefficients::sinusoidAt(double omegaStar) const
 	RotatingSinusoid out;
 	if (m_rows.empty())
 	{
-		// ESTIMATE: Crms^2 - Cbar^2 is the constant variance of section 4
+		// ESTIMATE: Crms^2 - Cbar^2 is the constant variance of the ESTIMATE fits
 		const RotatingValues m = meansAt(omegaStar);
 		out.cd_mean = m.cd_mean;
 		out.cl_mean = m.cl_mean;

@@ -48,7 +48,7 @@ inline bool planarFlow(const PlateGeometry& g, const BodyState& s, const btVecto
 	return true;
 }
 
-// F = q A (C_D w + C_L Z x w), M = q A L C_M Z (section 2)
+// F = q A (C_D w + C_L Z x w), M = q A L C_M Z (docs/models/static-coefficients.md)
 inline AeroLoad planarLoad(const PlateGeometry& g, const PlanarFlow& f, const PlateCoefficients& c, double rho)
 {
 	const double qA = 0.5 * rho * f.V * f.V * g.area();

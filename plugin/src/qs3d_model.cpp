@@ -23,13 +23,13 @@ AeroLoad Qs3dModel::load(const PlateGeometry& g, const BodyState& s, const btVec
 	const btVector3 w = Wv * (1.0 / V);
 	const double qA = 0.5 * air_density * V * V * g.area();
 
-	// static part: F_N at r_cp = e u_up (section 3 vector form)
+	// static part: F_N at r_cp = e u_up (the vector form of docs/models/static-coefficients.md)
 	detail::StaticLoad3d st;
 	detail::staticLoad3d(Wv, V, s.R_WP, g, qA, m_p.cn90, st);
 	out.F_W = st.F_W;
 	out.M_W = st.M_W;
 
-	// rotation part (section 5): the spin that tumbles the plate, omega_r with |omega_r| = wr and
+	// rotation part (docs/models/qs3d.md): the spin that tumbles the plate, omega_r with |omega_r| = wr and
 	// direction h; a remainder at rounding level of |omega| is no spin (sgn would jump on noise)
 	const double w2 = s.w_WP.length2();
 	double wr = 0;

@@ -106,7 +106,7 @@ TEST(FlightCli, DefaultRunCsvHeaderAndInitialState)
 // with the section-4 ESTIMATE defaults at omega* = 0): alpha = alpha0 = +30 deg (theta0 = -30 deg,
 // beta = 0), q = rho U^2 / 2 = 245 Pa,
 // C_D = 0.63 - sqrt(2) 0.41 cos(2 alpha), C_L = sqrt(2) 0.49 sin(2 alpha), C_M = -sqrt(2) 0.0625 sin(2 alpha).
-// Drag along +X, lift along Z x w = +Y: upward for alpha0 > 0 (section 2).
+// Drag along +X, lift along Z x w = +Y: upward for alpha0 > 0.
 TEST(FlightCli, FirstRowLoadIsTheQs2LoadOfTheInitialState)
 {
 	TempDir dir("wb_flight_load");

@@ -1,4 +1,4 @@
-// Static flat-plate coefficients (docs/models/static-coefficients.md) and the rotating-plate tables (section 4).
+// Static flat-plate coefficients (docs/models/static-coefficients.md) and the rotating-plate tables.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -123,7 +123,7 @@ TEST(StaticCoefficients, MeanStaticDrag)
 		sumM += c.cm;
 	}
 	EXPECT_NEAR(meanStaticDrag(1.17), sumD / N, 1e-9);
-	// over a full rotation the static lift and moment average to zero (section 5)
+	// over a full rotation the static lift and moment average to zero
 	EXPECT_NEAR(sumL / N, 0.0, 1e-12);
 	EXPECT_NEAR(sumM / N, 0.0, 1e-12);
 	EXPECT_NEAR(meanStaticDrag(1.98) / meanStaticDrag(1.17), 1.98 / 1.17, 1e-14);
@@ -159,7 +159,7 @@ TEST(StaticCoefficients, PlanformChord)
 	EXPECT_NEAR(planformChord(g, 4, 1), std::sqrt(17.0) / 2, 1e-14);   // through the corner
 }
 
-// ESTIMATE defaults: the section 4 formulas and the facts the seed states
+// ESTIMATE defaults: the formulas of docs/models/static-coefficients.md and the facts the seed states
 TEST(RotatingCoefficients, EstimateDefaults)
 {
 	const RotatingCoefficients c;

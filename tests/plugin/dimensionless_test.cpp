@@ -1,4 +1,4 @@
-// Dimensionless groups (docs/models/conventions.md) and the empirical fits (section 6).
+// Dimensionless groups (docs/models/conventions.md) and the empirical fits (docs/validation/sweep.md).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -120,7 +120,7 @@ TEST(Qs1Model, CycleMeansAreRotatingMeans)
 	}
 }
 
-// Magnus sense: wind along +X, counter-clockwise spin -> downward mean lift (section 4)
+// Magnus sense: wind along +X, counter-clockwise spin -> downward mean lift
 TEST(Qs1Model, MagnusSense)
 {
 	Qs1Model m;

@@ -91,7 +91,7 @@ TEST(Qs2Model, BroadsideClosedForm)
 	EXPECT_EQ(L.M_W.y(), 0.0);
 }
 
-// a uniformly rotating plate: cycle mean of C_M = Cbar_M(omega*), rms = Crms_M (section 4)
+// a uniformly rotating plate: cycle mean of C_M = Cbar_M(omega*), rms = Crms_M
 TEST(Qs2Model, CycleMeanAndRmsOverUniformRotation)
 {
 	Qs2Model m;

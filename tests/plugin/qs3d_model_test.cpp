@@ -79,7 +79,7 @@ TEST(Qs3dModel, EqualsQs1InPlanarMotion)
 	}
 }
 
-// worked case of section 3 at rest: QS1's values, drag offset Cbar_D(0) - Cbar_Ds
+// worked case of docs/models/static-coefficients.md at rest: QS1's values, drag offset Cbar_D(0) - Cbar_Ds
 TEST(Qs3dModel, WorkedCaseAtRest)
 {
 	Qs3dModel m;

@@ -31,7 +31,7 @@ struct Qs2Load {
 // in a horizontal wind U [m/s].
 Qs2Load qs2(double L, double W, double U, double theta, double u, double v, double omega)
 {
-	// section 2: relative wind and angle of attack
+	// relative wind and angle of attack
 	const double wx = U - u, wy = -v;
 	double V = std::sqrt(wx * wx + wy * wy);
 	const double beta = std::atan2(wy, wx);
@@ -41,12 +41,12 @@ Qs2Load qs2(double L, double W, double U, double theta, double u, double v, doub
 	const double ex = V > 0 ? wx / V : 1.0, ey = V > 0 ? wy / V : 0.0;
 	const double ws = std::fabs(omega * L / Vf);
 	const double s = omega > 0 ? 1.0 : (omega < 0 ? -1.0 : 0.0);
-	// section 4: ESTIMATE rotating-plate means and rms
+	// ESTIMATE rotating-plate means and rms
 	const double CbD = 0.63 + 0.60 * (1 - std::exp(-ws / 0.6));
 	const double CbL = 0.90 * (1 - std::exp(-ws / 0.4));
 	const double CbM = 0.04 * (1 - (ws / 0.75) * (ws / 0.75));
 	const double AD = std::sqrt(2 * 0.41 * 0.41), AL = std::sqrt(2 * 0.49 * 0.49), AM = std::sqrt(2 * 0.0625 * 0.0625);
-	// section 5, Eqs 26-28
+	// Eqs 26-28
 	const double CD = CbD - AD * std::cos(2 * alpha);
 	const double CL = -s * CbL + AL * std::sin(2 * alpha);
 	const double CM = s * CbM - AM * std::sin(2 * alpha);

@@ -5,8 +5,8 @@
 // moment projections in the 2D convention of section 2 (drag along the relative wind w, lift
 // along Z x w, moment about +Z, alpha = wrap(beta - theta)).
 //
-// Rotating-plate cycle-mean and rms coefficients (section 4) as functions of |omega*|: either the
-// ESTIMATE defaults of the specification or a table loaded from CSV.
+// Rotating-plate cycle-mean and rms coefficients as functions of |omega*|: either the
+// ESTIMATE defaults of docs/models/static-coefficients.md or a table loaded from CSV.
 #ifndef WINDBORNE_COEFFICIENTS_H
 #define WINDBORNE_COEFFICIENTS_H
 
@@ -60,7 +60,7 @@ struct PlateCoefficients {
 	double cm = 0;  // about +Z, reference length L
 };
 
-// Static coefficients (section 3): C_Ds = C_N |sin a|, C_Ls = C_N cos a sgn(sin a),
+// Static coefficients: C_Ds = C_N |sin a|, C_Ls = C_N cos a sgn(sin a),
 // C_Ms = -C_N (e/L) sgn(sin 2a).
 PlateCoefficients staticCoefficients(double alpha, double cn90 = kCn90Default);
 // The same from sin alpha and cos alpha (what the models use: no atan2, no sin/cos).
@@ -70,7 +70,7 @@ PlateCoefficients staticCoefficientsSinCos(double sinA, double cosA, double cn90
 // (0.6314 for C_N90 = 1.17). Computed numerically once (composite Simpson, error < 1e-13).
 double meanStaticDrag(double cn90 = kCn90Default);
 
-// Vector form of the static load on a rectangular plate (section 3, the QS3D static part):
+// Vector form of the static load on a rectangular plate (the QS3D static part):
 // F_N = q A C_N sgn(Wv.n) n applied at r_cp = e u_up, M = r_cp x F_N, where n is the plate normal
 // (body y), u_up the unit in-plane vector toward the upwind edge (minus the in-plane part of Wv,
 // normalised) and e uses the planform chord along u_up. Wind along the normal (in-plane part
@@ -90,7 +90,7 @@ StaticPlateLoad staticPlateLoad(const btVector3& Wv_W, const btMatrix3x3& R_WP,
 // (ux, uz) (components along body x and body z, any length > 0).
 double planformChord(const PlateGeometry& g, double ux, double uz);
 
-// Cycle-mean and rms coefficients of a plate rotating at omega* (section 4) [-].
+// Cycle-mean and rms coefficients of a plate rotating at omega* [-].
 struct RotatingValues {
 	double cd_mean = 0, cl_mean = 0, cm_mean = 0;  // Cbar_D, Cbar_L (magnitude), Cbar_M
 	double cd_rms = 0, cl_rms = 0, cm_rms = 0;     // Crms about zero

@@ -1,5 +1,5 @@
 // windborne: the dimensionless groups of plate debris flight (docs/models/conventions.md) and the
-// empirical trajectory fits used for validation (section 6). SI units; g = kGravity.
+// empirical trajectory fits used for validation (docs/validation/sweep.md). SI units; g = kGravity.
 #ifndef WINDBORNE_DIMENSIONLESS_H
 #define WINDBORNE_DIMENSIONLESS_H
 

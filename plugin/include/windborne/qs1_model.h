@@ -16,10 +16,10 @@ public:
 	bool planar() const override { return true; }
 	// docs/models/qs1.md, s = sgn(omega) [-], w = |omega*|:
 	//   C_D = C_Ds(a) - Cbar_Ds + Cbar_D(w),  C_L = C_Ls(a) - s Cbar_L(w),  C_M = C_Ms(a) + s Cbar_M(w).
-	// alpha [rad] angle of attack (section 2); omegaStar = omega L / V [-], signed.
+	// alpha [rad] angle of attack; omegaStar = omega L / V [-], signed.
 	PlateCoefficients coefficients(double alpha, double omegaStar) const;
 	PlateCoefficients coefficientsSinCos(double sinA, double cosA, double omegaStar) const;
-	// Load from the in-plane (x, y) relative wind; omega = w_WP.z (section 2).
+	// Load from the in-plane (x, y) relative wind; omega = w_WP.z.
 	AeroLoad load(const PlateGeometry& g, const BodyState& s, const btVector3& u_air_W,
 	              double air_density) const override;
 	const Qs1Params& params() const { return m_p; }

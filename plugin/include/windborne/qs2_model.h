@@ -17,10 +17,10 @@ public:
 	// Eqs 26-29 with s = sgn(omega) [-], w = |omega*|:
 	//   C_D = Cbar_D(w) - A_D cos 2a,  C_L = -s Cbar_L(w) + A_L sin 2a,  C_M = s Cbar_M(w) - A_M sin 2a,
 	//   A_X = sqrt(max(0, 2 (Crms_X^2 - Cbar_X^2))).
-	// alpha [rad] angle of attack (section 2); omegaStar = omega L / V [-], signed.
+	// alpha [rad] angle of attack; omegaStar = omega L / V [-], signed.
 	PlateCoefficients coefficients(double alpha, double omegaStar) const;
 	PlateCoefficients coefficientsSinCos(double sinA, double cosA, double omegaStar) const;
-	// Load from the in-plane (x, y) relative wind; omega = w_WP.z (section 2).
+	// Load from the in-plane (x, y) relative wind; omega = w_WP.z.
 	AeroLoad load(const PlateGeometry& g, const BodyState& s, const btVector3& u_air_W,
 	              double air_density) const override;
 	const Qs2Params& params() const { return m_p; }
