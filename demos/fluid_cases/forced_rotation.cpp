@@ -27,7 +27,7 @@
 // along Z to round-off, i.e. it computes the 2D flow. --z-shift S (3D, cells in [0, 1)) moves the
 // plate by S dx along Z from the box centre (a cell face when --width x --n is even): the tips'
 // position in their cells, which the rotation never changes and which moves the 3D moment by up to
-// 0.013 at 12-16 cells per chord (docs/validation/forced-rotation.md, "Where the tips sit in
+// 0.013 at 12-16 cells per chord (data/validation/forced-rotation/runs.md, "Where the tips sit in
 // their cell").
 // Coefficients as docs/models/static-coefficients.md with the wind w = +X: C_D = F_x / (q A),
 // C_L = F_y / (q A) (lift along Z x w = +Y), C_M = M_z / (q A L), q = rho U^2 / 2, A = L W

@@ -36,7 +36,7 @@ struct RigSettings
 	double ti = 0.0;            // inflow turbulence intensity (-)
 	double tl = 0.0;            // its integral scale / L (0 without turbulence)
 	// 3D: the plate's shift along Z from the box centre, in cells (the tips' sub-cell position,
-	// which a rotation about Z never changes; docs/validation/forced-rotation.md, "Where the tips sit in their cell")
+	// which a rotation about Z never changes; data/validation/forced-rotation/runs.md, "Where the tips sit in their cell")
 	double zShift = 0.0;
 	std::vector<std::pair<std::string, double>> checkpointSettings() const
 	{

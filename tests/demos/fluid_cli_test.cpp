@@ -429,7 +429,7 @@ TEST(FluidCli, ForcedRotationNumericsDefaultsAreRecorded)
 // (QUICK, 0.3-cell retraction, slip wall, 9 L x 6 L x 4 L box) at L/10, 1 transient + 1 measured
 // rotation, FFTW_ESTIMATE plans and one thread (deterministic for a build). Measured:
 // C_M = +0.0334 at omega* 0.4 and -0.082 at 1.2, C_L -0.50 and -0.97, C_D 1.35 and 1.58; at L/12
-// with two rotations +0.0356 and -0.081 (docs/validation/forced-rotation.md, "3D square plate, slip wall").
+// with two rotations +0.0356 and -0.081 (data/validation/forced-rotation/runs.md, "3D square plate, slip wall").
 // A body-fitted OpenFOAM k-omega SST reference on the same plate at L/12 gives C_M +0.038 and
 // -0.054, C_L -0.40 and -0.67, C_D 1.18 and 1.39. The no-slip plate (--wall no-slip) gives +0.0079 and
 // -0.104 here, with C_D 0.82 and 0.97: the bounds below tell the two wall conditions apart.

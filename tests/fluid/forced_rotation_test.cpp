@@ -4,7 +4,7 @@
 // sheet, no retraction). It pins that discretisation's cycle-mean moment: driving at omega* = 0.4,
 // braking at 1.2. That is a regression figure of this coarse grid, not the strip's converged flow:
 // with refinement the 2D moment at 1.2 turns positive (L/48: +0.033), as in a body-fitted OpenFOAM
-// reference (+0.06 to +0.08; forced-rotation.md, "2D: the no-slip moment is not
+// reference (+0.06 to +0.08; data/validation/forced-rotation/runs.md, "2D: the no-slip moment is not
 // grid-converged"); the square plate's 3D moment changes sign between 0.4 and 1.2 on every grid
 // (the 3D cases of fluid_cli_test.cpp).
 #include "windborne/fluid/ibm.h"

@@ -1,7 +1,7 @@
 #!/bin/bash
 # Writes an OpenFOAM v1912 case for a thin square plate (or a 2D plate section) in forced rotation
 # about its span axis Z in a uniform stream: the independent RANS reference for wb_fluid
-# forced-rotation (docs/validation/forced-rotation.md, "OpenFOAM reference").
+# forced-rotation (docs/validation/forced-rotation.md, "Method").
 #
 #   make_case.sh DIR --dim 2|3 --n N --omega-star W [--rotations R] [--radius RD] [--re RE]
 #
