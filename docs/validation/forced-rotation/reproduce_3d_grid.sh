@@ -14,7 +14,7 @@ BIN=${2:-build/bin}
 mkdir -p "$OUT"
 fr() { "$BIN/wb_fluid" forced-rotation --dim 3 "$@"; }
 for w in 0.4 1.2; do fr --n 10 --omega-star $w --cycles 1 --fft estimate --threads 1 --out "$OUT/n10_$w"; done
-for w in 0.4 0.55 0.75 1.2; do fr --omega-star $w --threads 2 --out "$OUT/n12_$w"; done
+for w in 0.4 0.55 0.7 0.75 1.2; do fr --omega-star $w --threads 2 --out "$OUT/n12_$w"; done
 for w in 0.4 0.65 0.7 0.75; do fr --n 16 --omega-star $w --cycles 1 --threads 1 --out "$OUT/n16_$w"; done
 fr --n 16 --omega-star 1.2 --threads 1 --out "$OUT/n16_1.2"
 for w in 0.4 0.55 0.65 0.75; do fr --n 20 --omega-star $w --cycles 1 --threads 1 --out "$OUT/n20_$w"; done
