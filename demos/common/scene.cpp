@@ -1,5 +1,6 @@
 #include "scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -37,7 +38,35 @@ void withPrefix(const std::string& prefix, F&& f)
 	}
 }
 
+// a wind field scaled by min(rate t / u_ref, 1) (SceneWind::ramp)
+class RampedWind : public WindField
+{
+public:
+	RampedWind(std::unique_ptr<WindField> inner, double rate, double u_ref) : m_inner(std::move(inner)), m_rate(rate), m_uRef(u_ref) {}
+	void velocity(double t, const btVector3* x_W, btVector3* u_air_W, std::size_t n) const override
+	{
+		m_inner->velocity(t, x_W, u_air_W, n);
+		const double f = std::min(std::max(m_rate * t, 0.0) / m_uRef, 1.0);
+		for (std::size_t i = 0; i < n; ++i) u_air_W[i] *= f;
+	}
+
+private:
+	std::unique_ptr<WindField> m_inner;
+	double m_rate, m_uRef;
+};
+
 }  // namespace
+
+// one roof sheet's fasteners in the world
+struct Scene::SheetState
+{
+	std::vector<std::unique_ptr<btFixedConstraint>> fasteners;  // nullptr once broken
+	std::vector<double> capacity;                               // [N]
+	SheetPlacement place;
+	bool lifting = false;                                        // released, not yet clear of the roof
+	int pluginIndex = -1;                                        // once clear of the roof
+	btVector3 F_W{0, 0, 0};                                      // uplift applied in the current step's start state
+};
 
 void validate(const SceneDef& def)
 {
@@ -64,8 +93,34 @@ void validate(const SceneDef& def)
 		withPrefix("plates[" + std::to_string(i) + "].", [&] { validate(def.plates[i]); });
 	if (def.wind.kind == SceneWind::Kind::Uniform)
 		requireFiniteVec("wind.uniform_W", def.wind.uniform_W, "m/s");
-	else
+	else if (def.wind.kind == SceneWind::Kind::PowerLaw)
 		withPrefix("wind.power_law.", [&] { PowerLawWind check(def.wind.power_law); });
+	else
+		withPrefix("wind.log_law.", [&] { LogLawWind check(def.wind.log_law); });
+	if (!(def.wind.ramp >= 0) || !std::isfinite(def.wind.ramp))
+		throw InputError("wind.ramp = " + std::to_string(def.wind.ramp) + " m/s^2 is out of range: must be finite and >= 0 m/s^2");
+	if (def.wind.ramp > 0 && !(referenceSpeed(def.wind) > 0))
+		throw InputError("wind.ramp = " + std::to_string(def.wind.ramp) +
+		                 " m/s^2 needs a reference speed > 0 m/s to ramp to");
+	if (!def.plate_models.empty() && def.plate_models.size() != def.plates.size())
+		throw InputError("plate_models has " + std::to_string(def.plate_models.size()) + " entries: must be empty or one per plate (" +
+		                 std::to_string(def.plates.size()) + ")");
+	const std::vector<std::string> names = forceModelNames();
+	for (std::size_t i = 0; i < def.plate_models.size(); ++i)
+		if (!def.plate_models[i].empty() && std::find(names.begin(), names.end(), def.plate_models[i]) == names.end())
+			throw InputError("plates[" + std::to_string(i) + "].model = '" + def.plate_models[i] + "' is out of range: must be a registered force model");
+	for (std::size_t r = 0; r < def.roofs.size(); ++r)
+		validate(def.roofs[r], def.buildings, "roofs[" + std::to_string(r) + "].");
+}
+
+double referenceSpeed(const SceneWind& w)
+{
+	switch (w.kind)
+	{
+	case SceneWind::Kind::Uniform: return w.uniform_W.length();
+	case SceneWind::Kind::PowerLaw: return w.power_law.u_ref;
+	default: return w.log_law.u_ref;
+	}
 }
 
 const char* hitKindName(HitKind k)
@@ -121,10 +176,18 @@ Scene::Scene(const SceneDef& def) : m_def(def)
 	}
 
 	// wind, model and plugin
+	std::unique_ptr<WindField> wind;
 	if (def.wind.kind == SceneWind::Kind::Uniform)
-		m_wind = std::make_unique<UniformWind>(def.wind.uniform_W);
+		wind = std::make_unique<UniformWind>(def.wind.uniform_W);
+	else if (def.wind.kind == SceneWind::Kind::PowerLaw)
+		wind = std::make_unique<PowerLawWind>(def.wind.power_law);
 	else
-		m_wind = std::make_unique<PowerLawWind>(def.wind.power_law);
+		wind = std::make_unique<LogLawWind>(def.wind.log_law);
+	if (def.wind.ramp > 0)
+		m_wind = std::make_unique<RampedWind>(std::move(wind), def.wind.ramp, referenceSpeed(def.wind));
+	else
+		m_wind = std::move(wind);
+	const bool planarModel = def.aero && makeForceModel(def.model, def.model_options)->planar();
 	if (def.aero)
 	{
 		m_model = makeForceModel(def.model, def.model_options);
@@ -134,9 +197,85 @@ Scene::Scene(const SceneDef& def) : m_def(def)
 		pd.model = m_model.get();
 		m_plugin = std::make_unique<AeroPlugin>(pd);
 		for (std::size_t i = 0; i < m_plates.size(); ++i)
-			withPrefix("plates[" + std::to_string(i) + "]: ", [&] { m_plugin->addPlate(*m_plates[i]); });
+		{
+			ForceModel* model = def.plate_models.empty() ? nullptr : modelFor(def.plate_models[i]);
+			withPrefix("plates[" + std::to_string(i) + "]: ", [&] { m_plugin->addPlate(*m_plates[i], model); });
+		}
 		m_plugin->install(m_world.get());
 	}
+
+	// roofs: a static attic prism on the building, sheets held to it by breakable fixed constraints
+	for (std::size_t r = 0; r < def.roofs.size(); ++r)
+	{
+		const RoofDef& roof = def.roofs[r];
+		const RoofGeometry g = roofGeometry(roof, def.buildings[std::size_t(roof.building)]);
+		m_roofGeometry.push_back(g);
+		auto hull = std::make_unique<btConvexHullShape>();
+		for (double z : {g.z_min, g.z_max})
+		{
+			hull->addPoint(btVector3(g.x_eave0, g.y_eave, z), false);
+			hull->addPoint(btVector3(g.x_eave1, g.y_eave, z), false);
+			hull->addPoint(btVector3(g.x_ridge, g.y_ridge, z), false);
+		}
+		hull->recalcLocalAabb();
+		// a hull's margin lies outside its points: keep it well below the sheets' clearance
+		hull->setMargin(0.1 * roof.gap);
+		btRigidBody::btRigidBodyConstructionInfo info(0, nullptr, hull.get());
+		info.m_startWorldTransform.setIdentity();
+		info.m_friction = def.buildings[std::size_t(roof.building)].friction;
+		info.m_restitution = def.buildings[std::size_t(roof.building)].restitution;
+		m_roofShapes.push_back(std::move(hull));
+		m_roofBodies.push_back(std::make_unique<btRigidBody>(info));
+		btRigidBody* roofBody = m_roofBodies.back().get();
+		m_world->addRigidBody(roofBody);
+		const std::vector<std::vector<double>> capacities = fastenerCapacities(roof);
+		for (std::size_t k = 0; k < roof.sheets.size(); ++k)
+		{
+			const SheetDef& sd = roof.sheets[k];
+			SheetState st;
+			st.place = placeSheet(g, roof, sd);
+			PlateDef pd = defaultPlateDef();
+			pd.geometry.length = sd.length;
+			pd.geometry.width = sd.width;
+			pd.geometry.thickness = sd.thickness;
+			pd.mass = sd.mass;
+			pd.x_WP = st.place.x_WP;
+			pd.q_WP = st.place.q_WP;
+			pd.planar = planarModel;
+			m_sheets.push_back(std::make_unique<Plate>(pd));
+			btRigidBody* body = m_sheets.back()->body();
+			m_world->addRigidBody(body);
+			// fasteners at the centres of equal cells of the sheet, on its underside
+			const btTransform X_WP(st.place.q_WP, st.place.x_WP);
+			for (int a = 0; a < sd.fasteners_along; ++a)
+				for (int c = 0; c < sd.fasteners_across; ++c)
+				{
+					const btVector3 r_P((a + 0.5) / sd.fasteners_along * sd.length - 0.5 * sd.length, -0.5 * sd.thickness,
+					                    (c + 0.5) / sd.fasteners_across * sd.width - 0.5 * sd.width);
+					btTransform inSheet;
+					inSheet.setIdentity();
+					inSheet.setOrigin(r_P);
+					const btTransform inRoof = X_WP * inSheet;  // the roof body's frame is the world
+					auto f = std::make_unique<btFixedConstraint>(*body, *roofBody, inSheet, inRoof);
+					f->setBreakingImpulseThreshold(capacities[k][st.fasteners.size()] * def.dt);
+					m_world->addConstraint(f.get(), true);
+					st.fasteners.push_back(std::move(f));
+				}
+			st.capacity = capacities[k];
+			SheetRecord rec;
+			rec.roof = int(r);
+			rec.index = int(k);
+			const SheetCp cp = sheetCp(g, roof, sd);
+			rec.zone = cp.main_zone;
+			rec.cp_net = cp.cp_net;
+			rec.area = sd.length * sd.width;
+			rec.capacities = capacities[k];
+			rec.strength = sheetStrength(capacities[k]);
+			m_sheetRecords.push_back(rec);
+			m_sheetState.push_back(std::move(st));
+		}
+	}
+	m_sheetRows.resize(m_sheets.size());
 	m_rows.resize(m_plates.size());
 	m_pending.resize(m_plates.size());
 }
@@ -144,6 +283,11 @@ Scene::Scene(const SceneDef& def) : m_def(def)
 Scene::~Scene()
 {
 	if (m_plugin) m_plugin->uninstall();
+	for (auto& st : m_sheetState)
+		for (auto& f : st.fasteners)
+			if (f) m_world->removeConstraint(f.get());
+	for (auto& p : m_sheets) m_world->removeRigidBody(p->body());
+	for (auto& b : m_roofBodies) m_world->removeRigidBody(b.get());
 	for (auto& p : m_plates) m_world->removeRigidBody(p->body());
 	for (auto& b : m_buildingBodies) m_world->removeRigidBody(b.get());
 	if (m_groundBody) m_world->removeRigidBody(m_groundBody.get());
@@ -151,9 +295,91 @@ Scene::~Scene()
 	m_world.reset();
 }
 
-void Scene::record(std::vector<TrajectoryRow>& rows, int i) const
+ForceModel* Scene::modelFor(const std::string& name)
 {
-	const btRigidBody* b = m_plates[std::size_t(i)]->body();
+	if (name.empty() || name == m_def.model) return nullptr;
+	for (auto& m : m_plateModels)
+		if (m.first == name) return m.second.get();
+	m_plateModels.emplace_back(name, makeForceModel(name, m_def.model_options));
+	return m_plateModels.back().second.get();
+}
+
+double Scene::roofWindSpeed(int r, double t) const
+{
+	const RoofGeometry& g = m_roofGeometry.at(std::size_t(r));
+	return m_wind->velocityAt(t, btVector3(g.x_ridge, g.y_ridge, 0.5 * (g.z_min + g.z_max))).length();
+}
+
+// the roof's loads at the start of the step (time t): fasteners broken by Bullet in the last step
+// are taken out, the withdrawal load is shared among the intact fasteners by tributary area (equal
+// cells: equally), every fastener whose share reaches its capacity breaks (repeated until the rest
+// hold); a sheet without fasteners lifts off under the roof pressure and is handed to the force
+// model once it is liftoff_height off its place
+void Scene::updateRoofs()
+{
+	const double t = time(), g = 9.81;
+	for (std::size_t i = 0; i < m_sheets.size(); ++i)
+	{
+		SheetState& st = m_sheetState[i];
+		SheetRecord& rec = m_sheetRecords[i];
+		const double U = roofWindSpeed(rec.roof, t);
+		const double q = 0.5 * m_def.air_density * U * U;
+		const double uplift = -rec.cp_net * q * rec.area;  // along n [N]
+		st.F_W = uplift * st.place.n_W;
+		btRigidBody* body = m_sheets[i]->body();
+		if (rec.failed)
+		{
+			// lift-off: the roof pressure acts until the sheet is liftoff_height off its place
+			if (st.pluginIndex >= 0 || !st.lifting) continue;
+			const double height = (body->getCenterOfMassPosition() - rec.x_fail).dot(st.place.n_W);
+			if (height < m_def.roofs[std::size_t(rec.roof)].liftoff_height)
+			{
+				body->applyCentralImpulse(st.F_W * m_def.dt);
+				continue;
+			}
+			st.lifting = false;
+			st.F_W.setZero();
+			if (m_plugin)
+			{
+				m_plugin->addPlate(*m_sheets[i]);
+				st.pluginIndex = m_plugin->bodyCount() - 1;
+			}
+			continue;
+		}
+		for (auto& f : st.fasteners)
+			if (f && !f->isEnabled())
+			{
+				m_world->removeConstraint(f.get());
+				f.reset();
+				++rec.fasteners_broken;
+			}
+		const double load = uplift + m_sheets[i]->mass() * g * -st.place.n_W.y();  // minus m g cos(pitch)
+		bool broke = true;
+		while (broke && rec.fasteners_broken < int(st.fasteners.size()))
+		{
+			broke = false;
+			const double share = load / double(int(st.fasteners.size()) - rec.fasteners_broken);
+			for (std::size_t k = 0; k < st.fasteners.size(); ++k)
+				if (st.fasteners[k] && share >= st.capacity[k])
+				{
+					m_world->removeConstraint(st.fasteners[k].get());
+					st.fasteners[k].reset();
+					++rec.fasteners_broken;
+					broke = true;
+				}
+		}
+		if (rec.fasteners_broken < int(st.fasteners.size())) continue;
+		rec.failed = true;
+		rec.t_fail = t;
+		rec.u_fail = U;
+		rec.x_fail = body->getCenterOfMassPosition();
+		st.lifting = true;
+		body->applyCentralImpulse(st.F_W * m_def.dt);
+	}
+}
+
+void Scene::record(std::vector<TrajectoryRow>& rows, const btRigidBody* b) const
+{
 	TrajectoryRow r;
 	r.t = time();
 	r.step = m_steps;
@@ -169,10 +395,16 @@ void Scene::step()
 {
 	const bool keep = m_def.record_every > 0 && m_steps % m_def.record_every == 0;
 	if (keep)
-		for (int i = 0; i < plateCount(); ++i) record(m_rows[std::size_t(i)], i);
+	{
+		for (int i = 0; i < plateCount(); ++i) record(m_rows[std::size_t(i)], m_plates[std::size_t(i)]->body());
+		for (int i = 0; i < sheetCount(); ++i) record(m_sheetRows[std::size_t(i)], m_sheets[std::size_t(i)]->body());
+	}
+	updateRoofs();
 	m_world->stepSimulation(m_def.dt, 0);
-	// the load computed from the recorded state is the one applied in this step
+	// the load computed from the recorded state is the one applied in this step (an attached
+	// sheet's: the roof-pressure uplift its fasteners carry)
 	if (keep && m_plugin)
+	{
 		for (int i = 0; i < plateCount(); ++i)
 		{
 			TrajectoryRow& r = m_rows[std::size_t(i)].back();
@@ -180,6 +412,20 @@ void Scene::step()
 			r.F_W = load.F_W;
 			r.M_W = load.M_W;
 		}
+		for (int i = 0; i < sheetCount(); ++i)
+		{
+			TrajectoryRow& r = m_sheetRows[std::size_t(i)].back();
+			const SheetState& st = m_sheetState[std::size_t(i)];
+			if (st.pluginIndex >= 0)
+			{
+				const AeroLoad& load = m_plugin->lastLoad(st.pluginIndex);
+				r.F_W = load.F_W;
+				r.M_W = load.M_W;
+			}
+			else
+				r.F_W = st.F_W;
+		}
+	}
 	++m_steps;
 }
 
@@ -213,14 +459,24 @@ const ImpactRecord& Scene::impact(int i) const
 	return m_plugin ? m_plugin->impact(i) : kNone;
 }
 
-HitKind Scene::hitKind(int i) const
+HitKind Scene::kindOf(const ImpactRecord& r) const
 {
-	const ImpactRecord& r = impact(i);
 	if (!r.happened) return HitKind::None;
 	if (r.other && r.other == m_groundBody.get()) return HitKind::Ground;
-	if (hitBuilding(i) >= 0) return HitKind::Building;
-	if (hitPlate(i) >= 0) return HitKind::Plate;
+	for (const auto& b : m_buildingBodies)
+		if (r.other == b.get()) return HitKind::Building;
+	for (const auto& b : m_roofBodies)
+		if (r.other == b.get()) return HitKind::Building;
+	for (const auto& p : m_plates)
+		if (r.other == p->body()) return HitKind::Plate;
+	for (const auto& p : m_sheets)
+		if (r.other == p->body()) return HitKind::Plate;
 	return HitKind::None;
+}
+
+HitKind Scene::hitKind(int i) const
+{
+	return kindOf(impact(i));
 }
 
 int Scene::hitBuilding(int i) const
@@ -228,7 +484,41 @@ int Scene::hitBuilding(int i) const
 	const ImpactRecord& r = impact(i);
 	for (std::size_t k = 0; r.happened && k < m_buildingBodies.size(); ++k)
 		if (r.other == m_buildingBodies[k].get()) return static_cast<int>(k);
+	for (std::size_t k = 0; r.happened && k < m_roofBodies.size(); ++k)
+		if (r.other == m_roofBodies[k].get()) return m_def.roofs[k].building;
 	return -1;
+}
+
+Plate& Scene::sheet(int i)
+{
+	return *m_sheets.at(std::size_t(i));
+}
+
+const Plate& Scene::sheet(int i) const
+{
+	return *m_sheets.at(std::size_t(i));
+}
+
+const SheetRecord& Scene::sheetRecord(int i) const
+{
+	return m_sheetRecords.at(std::size_t(i));
+}
+
+const std::vector<TrajectoryRow>& Scene::sheetTrajectory(int i) const
+{
+	return m_sheetRows.at(std::size_t(i));
+}
+
+const ImpactRecord& Scene::sheetImpact(int i) const
+{
+	static const ImpactRecord kNone;
+	const SheetState& st = m_sheetState.at(std::size_t(i));
+	return m_plugin && st.pluginIndex >= 0 ? m_plugin->impact(st.pluginIndex) : kNone;
+}
+
+HitKind Scene::sheetHitKind(int i) const
+{
+	return kindOf(sheetImpact(i));
 }
 
 int Scene::hitPlate(int i) const
@@ -265,6 +555,33 @@ std::string impactTableCsv(const Scene& scene)
 		if (!r.happened) continue;
 		s << i << ',' << r.t << ',' << r.x_WP.x() << ',' << r.x_WP.y() << ',' << r.x_WP.z() << ',' << r.speed << ','
 		  << r.kinetic_energy << ',' << r.momentum << ',' << hitKindName(scene.hitKind(i)) << '\n';
+	}
+	return s.str();
+}
+
+std::string sheetTableCsv(const Scene& scene)
+{
+	std::ostringstream s;
+	s.precision(17);
+	s << "sheet,roof,index,face,zone,cp_net,area,strength,fasteners,fasteners_broken,failed,t_fail,u_fail,x_fail,y_fail,z_fail,"
+	     "landed,t_land,x_land,y_land,z_land,hit\n";
+	for (int i = 0; i < scene.sheetCount(); ++i)
+	{
+		const SheetRecord& r = scene.sheetRecord(i);
+		const SheetDef& d = scene.def().roofs[std::size_t(r.roof)].sheets[std::size_t(r.index)];
+		s << i << ',' << r.roof << ',' << r.index << ',' << (d.face == 0 ? "windward" : "leeward") << ',' << roofZoneName(r.zone)
+		  << ',' << r.cp_net << ',' << r.area << ',' << r.strength << ',' << r.capacities.size() << ',' << r.fasteners_broken << ','
+		  << (r.failed ? 1 : 0) << ',';
+		if (r.failed)
+			s << r.t_fail << ',' << r.u_fail << ',' << r.x_fail.x() << ',' << r.x_fail.y() << ',' << r.x_fail.z() << ',';
+		else
+			s << ",,,,,";
+		const ImpactRecord& imp = scene.sheetImpact(i);
+		if (imp.happened)
+			s << "1," << imp.t << ',' << imp.x_WP.x() << ',' << imp.x_WP.y() << ',' << imp.x_WP.z() << ','
+			  << hitKindName(scene.sheetHitKind(i)) << '\n';
+		else
+			s << "0,,,,,none\n";
 	}
 	return s.str();
 }

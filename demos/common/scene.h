@@ -20,6 +20,10 @@
 #include <BulletDynamics/ConstraintSolver/btSequentialImpulseConstraintSolver.h>
 #include <BulletDynamics/Dynamics/btDiscreteDynamicsWorld.h>
 
+#include <BulletDynamics/ConstraintSolver/btFixedConstraint.h>
+#include <BulletCollision/CollisionShapes/btConvexHullShape.h>
+
+#include "roof.h"
 #include "windborne/aero_plugin.h"
 #include "windborne/force_model.h"
 #include "windborne/plate.h"
@@ -37,14 +41,20 @@ struct BuildingDef
 	double roofHeight() const { return center_W.y() + 0.5 * size.y(); }  // [m]
 };
 
-// The wind of a scene.
+// The wind of a scene. With ramp > 0 the whole field is scaled by min(ramp t / U_ref, 1): the
+// speed at the reference height rises as ramp * t until it reaches U_ref (|uniform_W| for a
+// uniform wind), then holds (a storm ramp; a uniform wind then blows U = ramp t everywhere).
 struct SceneWind
 {
-	enum class Kind { Uniform, PowerLaw };
+	enum class Kind { Uniform, PowerLaw, LogLaw };
 	Kind kind = Kind::PowerLaw;
 	btVector3 uniform_W{20, 0, 0};  // Uniform: u_air_W everywhere [m/s]
 	PowerLawParams power_law;        // PowerLaw: U(y) = u_ref (y / y_ref)^a, zero at y <= 0
+	LogLawParams log_law;            // LogLaw: U(y) = u_ref ln(y / z0) / ln(y_ref / z0) (wind_field.h)
+	double ramp = 0.0;               // [m/s^2], >= 0; 0: steady
 };
+// U_ref of the wind's kind: |uniform_W|, power_law.u_ref or log_law.u_ref [m/s].
+double referenceSpeed(const SceneWind& w);
 
 // Everything a scene needs. Defaults: ground, no buildings, no plates, power-law wind 20 m/s at
 // 10 m, QS3D, dt = 1 ms, every step recorded.
@@ -62,6 +72,8 @@ struct SceneDef
 	double air_density = 1.225;      // rho [kg/m^3], > 0
 	double dt = 1e-3;                // Bullet substep [s], in (0, 0.1]
 	long record_every = 1;           // keep every N-th step in the trajectories; 0: no trajectories
+	std::vector<std::string> plate_models;  // per plate: registry name, "" = model; empty = all `model`
+	std::vector<RoofDef> roofs;      // gable roofs with fastened sheets on buildings (roof.h)
 };
 
 // Throws wb::InputError naming the first bad field (plates[i].mass, buildings[i].size, dt ...).
@@ -70,6 +82,23 @@ void validate(const SceneDef& def);
 // What a plate first hit.
 enum class HitKind { None, Ground, Building, Plate };
 const char* hitKindName(HitKind k);  // "none", "ground", "building", "plate"
+
+// What happened to one roof sheet (roof.h).
+struct SheetRecord
+{
+	int roof = 0;               // index in SceneDef::roofs
+	int index = 0;              // index in its roof's sheets
+	RoofZone zone = RoofZone::H;  // the EN 1991-1-4 zone covering most of it
+	double cp_net = 0;          // area-weighted cpe,10 - cpi [-]
+	double area = 0;            // [m^2]
+	double strength = 0;        // withdrawal load that frees it, sheetStrength() [N]
+	std::vector<double> capacities;  // of its fasteners [N]
+	int fasteners_broken = 0;
+	bool failed = false;        // all fasteners broken: released to the force model
+	double t_fail = 0;          // start of the step from which it flies [s]
+	double u_fail = 0;          // wind speed at the ridge height then [m/s]
+	btVector3 x_fail{0, 0, 0};  // centroid then [m]
+};
 
 // One trajectory row: the state at time t and the aerodynamic load computed from that state (the
 // load applied in the step that starts at t). World frame, about the centroid, SI. Same columns
@@ -115,6 +144,19 @@ public:
 	// index of the plate hit by plate i, or -1
 	int hitPlate(int i) const;
 
+	// roof sheets, over all roofs in order (roof 0's sheets first)
+	int sheetCount() const { return static_cast<int>(m_sheets.size()); }
+	Plate& sheet(int i);
+	const Plate& sheet(int i) const;
+	const SheetRecord& sheetRecord(int i) const;
+	const std::vector<TrajectoryRow>& sheetTrajectory(int i) const;
+	// first contact once the force model took over (happened = false before: attached or lifting off)
+	const ImpactRecord& sheetImpact(int i) const;
+	HitKind sheetHitKind(int i) const;
+	// the wind speed at roof r's ridge height above the building's centre at time t [m/s]
+	double roofWindSpeed(int r, double t) const;
+	const RoofGeometry& roofGeometryOf(int r) const { return m_roofGeometry.at(std::size_t(r)); }
+
 	btDiscreteDynamicsWorld* world() { return m_world.get(); }
 	AeroPlugin* plugin() { return m_plugin.get(); }  // nullptr when def.aero is false
 	const WindField& wind() const { return *m_wind; }
@@ -122,7 +164,11 @@ public:
 	const btRigidBody* buildingBody(int i) const { return m_buildingBodies.at(std::size_t(i)).get(); }
 
 private:
-	void record(std::vector<TrajectoryRow>& rows, int i) const;
+	struct SheetState;
+	void record(std::vector<TrajectoryRow>& rows, const btRigidBody* b) const;
+	void updateRoofs();
+	HitKind kindOf(const ImpactRecord& r) const;
+	ForceModel* modelFor(const std::string& name);
 
 	SceneDef m_def;
 	std::unique_ptr<btDefaultCollisionConfiguration> m_config;
@@ -137,6 +183,14 @@ private:
 	std::vector<std::unique_ptr<Plate>> m_plates;
 	std::unique_ptr<WindField> m_wind;
 	std::unique_ptr<ForceModel> m_model;
+	std::vector<std::pair<std::string, std::unique_ptr<ForceModel>>> m_plateModels;  // per-plate models by name
+	std::vector<RoofGeometry> m_roofGeometry;
+	std::vector<std::unique_ptr<btConvexHullShape>> m_roofShapes;
+	std::vector<std::unique_ptr<btRigidBody>> m_roofBodies;  // the attic prisms (static)
+	std::vector<std::unique_ptr<Plate>> m_sheets;
+	std::vector<SheetState> m_sheetState;
+	std::vector<SheetRecord> m_sheetRecords;
+	std::vector<std::vector<TrajectoryRow>> m_sheetRows;
 	std::unique_ptr<AeroPlugin> m_plugin;
 	std::vector<std::vector<TrajectoryRow>> m_rows;
 	std::vector<TrajectoryRow> m_pending;  // state at the start of the current step
@@ -148,6 +202,11 @@ std::string sceneTrajectoryCsv(const std::vector<TrajectoryRow>& rows);
 // The impact table: plate,t,x,y,z,speed,kinetic_energy,momentum,hit (hit = ground|building|plate);
 // one line per plate that hit something, in plate order.
 std::string impactTableCsv(const Scene& scene);
+
+// The roof-sheet table: sheet,roof,index,face,zone,cp_net,area,strength,fasteners,fasteners_broken,
+// failed,t_fail,u_fail,x_fail,y_fail,z_fail,landed,t_land,x_land,y_land,z_land,hit; one line per
+// sheet (failed/landed 0 or 1; the failure and landing columns are empty when it did not happen).
+std::string sheetTableCsv(const Scene& scene);
 
 // The benchmark scene: n plates (1.0 x 1.0 x 0.0254 m, 3 kg) on a cubic lattice with `spacing`
 // [m] between centroids (far enough apart never to touch during the benchmark), starting at
