@@ -1,11 +1,15 @@
-// wb_scene: plates released from the roofs of box buildings in an atmospheric boundary-layer
-// wind; they fly, hit buildings, the ground and each other. Writes one trajectory CSV per plate,
-// an impact table and a picture rendered through Bullet's btIDebugDraw (demos/common/scene.h,
-// debug_draw_renderer.h).
+// wb_scene: plates and roof sheets among box buildings in an atmospheric boundary-layer wind;
+// plates fly from where they are placed, roof sheets stay on their fasteners until the roof
+// pressure breaks them (demos/common/roof.h), then fly; they hit buildings, the ground and each
+// other. The scene is the built-in town (options --model ... --dt) or a scene file (--config,
+// demos/common/scene_config.h, docs/tools/scene.md). Writes one trajectory CSV per plate and
+// sheet, the impact and sheet tables, a summary JSON and a picture rendered through Bullet's
+// btIDebugDraw (demos/common/scene.h, debug_draw_renderer.h).
 //
-// Exit codes: 0 success, 2 bad input or a simulation guard broken (one line on stderr naming the
-// option, its value and the accepted range), 1 anything unexpected. Every file is written to a
-// temporary and renamed; the files are written only after the whole run succeeded.
+// Exit codes: 0 success (also --help, --version), 2 bad input or a simulation guard broken (one
+// line on stderr naming the option or key, its value and the accepted range), 1 anything
+// unexpected. Every file is written to a temporary and renamed; the files are written only after
+// the whole run succeeded.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,8 +21,13 @@
 #include "atomic_file.h"
 #include "canvas.h"
 #include "cli.h"
+#include "cli11_app.h"
 #include "debug_draw_renderer.h"
+#include "json.h"
+#include "option_table.h"
+#include "provenance.h"
 #include "scene.h"
+#include "scene_config.h"
 #include "windborne/errors.h"
 
 namespace {
@@ -120,6 +129,26 @@ Content sceneContent(const Scene& scene)
 			c.box.add(rows[k].x_WP);
 		}
 		if (!rows.empty()) c.box.add(rows.back().x_WP);
+	}
+	for (int r = 0; r < int(scene.def().roofs.size()); ++r)
+	{
+		const RoofGeometry& g = scene.roofGeometryOf(r);
+		const btVector3 ridge(g.x_ridge, g.y_ridge, g.z_min);
+		c.points.push_back(ridge);
+		c.box.add(ridge);
+	}
+	for (int i = 0; i < scene.sheetCount(); ++i)
+	{
+		const auto& rows = scene.sheetTrajectory(i);
+		const std::size_t stride = std::max<std::size_t>(1, rows.size() / 200);
+		for (std::size_t k = 0; k < rows.size(); k += stride)
+		{
+			c.points.push_back(rows[k].x_WP);
+			c.box.add(rows[k].x_WP);
+		}
+		const btVector3 x = scene.sheet(i).body()->getCenterOfMassPosition();
+		c.points.push_back(x);
+		c.box.add(x);
 	}
 	c.box.lo.setY(0);
 	// a margin, rounded outwards to the 5 m ground grid
@@ -225,6 +254,45 @@ void drawScene(const Scene& scene, Canvas& cv, DebugDrawRenderer& dd, const Boun
 		}
 	}
 
+	// roofs: eaves, ridge and gable ends of the attic prism
+	for (int r = 0; r < int(scene.def().roofs.size()); ++r)
+	{
+		const RoofGeometry& g = scene.roofGeometryOf(r);
+		dd.setLineThickness(2);
+		for (double z : {g.z_min, g.z_max})
+		{
+			const btVector3 e0(g.x_eave0, g.y_eave, z), e1(g.x_eave1, g.y_eave, z), top(g.x_ridge, g.y_ridge, z);
+			dd.drawLine(e0, top, wall);
+			dd.drawLine(top, e1, wall);
+		}
+		dd.drawLine(btVector3(g.x_ridge, g.y_ridge, g.z_min), btVector3(g.x_ridge, g.y_ridge, g.z_max), wall);
+	}
+	// roof sheets: attached ones grey; failed ones coloured, with their path from the failure on
+	for (int i = 0; i < scene.sheetCount(); ++i)
+	{
+		const SheetRecord& rec = scene.sheetRecord(i);
+		const btVector3 c = rec.failed ? colourOf(scene.plateCount() + i) : btVector3(0.55, 0.55, 0.60);
+		if (rec.failed)
+		{
+			std::vector<btVector3> path;
+			for (const TrajectoryRow& row : scene.sheetTrajectory(i))
+				if (row.t >= rec.t_fail) path.push_back(row.x_WP);
+			path.push_back(scene.sheet(i).body()->getCenterOfMassPosition());
+			dd.setLineThickness(2);
+			dd.drawPolyline(path, c);
+			const ImpactRecord& imp = scene.sheetImpact(i);
+			if (imp.happened)
+			{
+				dd.drawMarker(imp.x_WP, btVector3(0, 0, 0), 5.5);
+				dd.drawMarker(imp.x_WP, c, 3.5);
+			}
+		}
+		dd.setLineThickness(1);
+		const Plate& p = scene.sheet(i);
+		const btVector3 half(0.5 * p.geometry().length, 0.5 * p.geometry().thickness, 0.5 * p.geometry().width);
+		dd.drawBox(-half, half, p.body()->getCenterOfMassTransform(), c);
+	}
+
 	// paths, open circles at the start, discs at the first impact, the plates at the end
 	for (int i = 0; i < scene.plateCount(); ++i)
 	{
@@ -257,7 +325,7 @@ void drawScene(const Scene& scene, Canvas& cv, DebugDrawRenderer& dd, const Boun
 
 // the picture, stacked: a perspective view on top, then orthographic plan and elevation views
 // at full width (wind-borne paths are long along X), title, legend and scale notes
-Canvas picture(Scene& scene, const std::string& title)
+Canvas picture(Scene& scene, const std::string& title, const std::vector<std::string>& notes)
 {
 	const Rgb paper{250, 250, 247}, frame{150, 150, 150}, ink{20, 20, 20}, note{90, 90, 90};
 	const Content content = sceneContent(scene);
@@ -265,7 +333,7 @@ Canvas picture(Scene& scene, const std::string& title)
 	const double extentX = b.hi.x() - b.lo.x(), extentZ = b.hi.z() - b.lo.z(), extentY = b.hi.y() - b.lo.y();
 	const int W = 1500, top = 32, vw = W - 10, legendW = 340, pw = vw - legendW - 6;
 	// the perspective view gets the height its content needs (and the legend's), at most 640 px
-	const int legendH = (scene.plateCount() + 3) * 13 + 24;
+	const int legendH = (scene.plateCount() + scene.sheetCount() + 6) * 13 + 24;
 	int perspH = 640;
 	const btVector3 viewDir(-0.35, 0.5, 1.0);
 	{
@@ -329,45 +397,79 @@ Canvas picture(Scene& scene, const std::string& title)
 	cv.text(10, 8, title, Rgb{0, 0, 0}, 2);
 	const int rowH = 13, lx = 5 + pw + 6 + 10;
 	int ly = top + 15;
-	const int legendRows = std::min(scene.plateCount(), (perspH - 60) / rowH);
-	cv.text(lx, ly, "o start  * first impact  box: at end", note);
-	ly += rowH;
-	cv.text(lx, ly, "plate  t [s]  speed [m/s]  KE [J]  hit", note);
-	ly += rowH + 2;
-	for (int i = 0; i < legendRows; ++i, ly += rowH)
+	const int bottom = top + perspH - rowH;
+	if (scene.plateCount() > 0)
 	{
-		const Rgb c = DebugDrawRenderer::toRgb(colourOf(i));
-		cv.fillRect(lx, ly + 1, lx + 16, ly + 6, c);
-		const ImpactRecord& imp = scene.impact(i);
-		if (imp.happened)
-			std::snprintf(buf, sizeof buf, "%2d %6.2f %8.1f %9.0f   %s", i, imp.t, imp.speed, imp.kinetic_energy,
-			              hitKindName(scene.hitKind(i)));
-		else
-			std::snprintf(buf, sizeof buf, "%2d   no impact", i);
-		cv.text(lx + 22, ly, buf, ink);
+		const int legendRows = std::min(scene.plateCount(), std::max(0, (perspH - 60) / rowH - (scene.sheetCount() ? 6 : 0)));
+		cv.text(lx, ly, "o start  * first impact  box: at end", note);
+		ly += rowH;
+		cv.text(lx, ly, "plate  t [s]  speed [m/s]  KE [J]  hit", note);
+		ly += rowH + 2;
+		for (int i = 0; i < legendRows; ++i, ly += rowH)
+		{
+			const Rgb c = DebugDrawRenderer::toRgb(colourOf(i));
+			cv.fillRect(lx, ly + 1, lx + 16, ly + 6, c);
+			const ImpactRecord& imp = scene.impact(i);
+			if (imp.happened)
+				std::snprintf(buf, sizeof buf, "%2d %6.2f %8.1f %9.0f   %s", i, imp.t, imp.speed, imp.kinetic_energy,
+				              hitKindName(scene.hitKind(i)));
+			else
+				std::snprintf(buf, sizeof buf, "%2d   no impact", i);
+			cv.text(lx + 22, ly, buf, ink);
+		}
+		if (legendRows < scene.plateCount())
+		{
+			cv.text(lx, ly, "(" + std::to_string(scene.plateCount() - legendRows) + " more in scene_impacts.csv)", note);
+			ly += rowH;
+		}
+		ly += 8;
 	}
-	if (legendRows < scene.plateCount())
-		cv.text(lx, ly, "(" + std::to_string(scene.plateCount() - legendRows) + " more in scene_impacts.csv)", note);
+	if (scene.sheetCount() > 0)
+	{
+		int failed = 0;
+		for (int i = 0; i < scene.sheetCount(); ++i) failed += scene.sheetRecord(i).failed;
+		std::snprintf(buf, sizeof buf, "roof sheets: %d, failed %d (grey: attached)", scene.sheetCount(), failed);
+		cv.text(lx, ly, buf, note);
+		ly += rowH;
+		cv.text(lx, ly, "sheet zone Cp    fail t [s] U [m/s]  landed x [m]", note);
+		ly += rowH + 2;
+		int shown = 0;
+		for (int i = 0; i < scene.sheetCount() && ly < bottom - 3 * rowH; ++i)
+		{
+			const SheetRecord& r = scene.sheetRecord(i);
+			if (!r.failed) continue;
+			const Rgb c = DebugDrawRenderer::toRgb(colourOf(scene.plateCount() + i));
+			cv.fillRect(lx, ly + 1, lx + 16, ly + 6, c);
+			const ImpactRecord& imp = scene.sheetImpact(i);
+			char landed[48] = "flying";
+			if (imp.happened) std::snprintf(landed, sizeof landed, "%7.1f %s", imp.x_WP.x(), hitKindName(scene.sheetHitKind(i)));
+			std::snprintf(buf, sizeof buf, "%3d  %s %5.2f %7.2f %6.1f  %s", i, roofZoneName(r.zone), r.cp_net, r.t_fail, r.u_fail, landed);
+			cv.text(lx + 22, ly, buf, ink);
+			ly += rowH;
+			++shown;
+		}
+		if (shown < failed)
+		{
+			cv.text(lx, ly, "(" + std::to_string(failed - shown) + " more in scene_sheets.csv)", note);
+			ly += rowH;
+		}
+		ly += 8;
+	}
 	// the scene in words, as far as there is room
-	ly += rowH + 8;
 	const auto& buildings = scene.def().buildings;
-	for (std::size_t k = 0; k < buildings.size() && ly < top + perspH - rowH; ++k, ly += rowH)
+	for (std::size_t k = 0; k < buildings.size() && ly < bottom; ++k, ly += rowH)
 	{
 		const BuildingDef& bd = buildings[k];
 		std::snprintf(buf, sizeof buf, "building %zu: %gx%gx%g m at x=%g z=%g", k, bd.size.x(), bd.size.y(), bd.size.z(),
 		              bd.center_W.x(), bd.center_W.z());
 		cv.text(lx, ly, buf, note);
 	}
-	if (scene.plateCount() > 0 && ly < top + perspH - 2 * rowH)
-	{
-		const Plate& p0 = scene.plate(0);
-		std::snprintf(buf, sizeof buf, "plates %gx%gx%g m, %g kg, at rest 1 m", p0.geometry().length, p0.geometry().width,
-		              p0.geometry().thickness, p0.mass());
-		cv.text(lx, ly, buf, note);
-		ly += rowH;
-		std::snprintf(buf, sizeof buf, "above roofs 0 and 1; dt = %g s", scene.def().dt);
-		cv.text(lx, ly, buf, note);
-	}
+	for (const std::string& line : notes)
+		if (ly < bottom)
+		{
+			cv.text(lx, ly, line, note);
+			ly += rowH;
+		}
 	return cv;
 }
 
@@ -377,64 +479,237 @@ bool isDirectory(const std::string& path)
 	return ::stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode);
 }
 
-int run(int argc, char** argv)
+// the built-in town's options (without --config) and the output folder
+struct SceneOptions
 {
-	CommandLine cli("wb_scene", "plates from building roofs in a power-law wind: trajectories, impacts, picture");
-	cli.option("model", "M", "force model: none, qs1, qs2, qs3d (default qs3d)");
-	cli.option("wind", "U", "mean wind speed at 10 m height [m/s], power law exponent 0.14 (default 35)");
-	cli.option("plates", "N", "number of plates, 1..100 (default 12)");
-	cli.option("duration", "S", "simulated time [s], (0, 600] (default 8)");
-	cli.option("dt", "DT", "Bullet step [s], (0, 0.005] (default 0.001)");
-	cli.option("out", "DIR", "existing output directory (default .)");
-	if (!cli.parse(argc, argv))
-	{
-		std::cout << cli.usage();
-		return 0;
-	}
-	const std::string model = cli.choice("model", "qs3d", forceModelNames());
-	const double wind = cli.number("wind", 35.0, Range{0, 100, false, true}, "m/s");
-	const long nPlates = cli.integer("plates", 12, 1, 100);
-	const double duration = cli.number("duration", 8.0, Range{0, 600, false, true}, "s");
+	std::string config;
+	std::string model = "qs3d";
+	double wind = 35.0;
+	long plates = 12;
+	double duration = 8.0;
+	double dt = 1e-3;
+	std::string out = ".";
+};
+
+void visitSceneOptions(OptionVisitor& v, SceneOptions& o)
+{
+	v.group("Scene file", "");
+	v.inputFile({"config", "config", "FILE", "", "scene file (TOML): buildings, plates, roofs, wind, duration, dt, outputs",
+	             "see docs/tools/scene.md; without it the built-in town below"},
+	            o.config);
+	v.group("Built-in town (without --config)", "");
+	v.choice({"model", "model", "M", "", "force model"}, o.model, forceModelNames());
+	v.number({"wind", "wind", "U", "m/s", "mean wind speed at 10 m height, power law exponent 0.14"}, o.wind, Range{0, 100, false, true});
+	v.integer({"plates", "plates", "N", "", "number of plates above the roofs of buildings 0 and 1"}, o.plates, 1, 100);
+	v.number({"duration", "duration", "S", "s", "simulated time"}, o.duration, Range{0, 600, false, true});
 	// |omega| dt < pi/4 with omega <= 4 U / L (omega* <= 4) at U up to 100 m/s needs dt < 2 ms; the
 	// bound is stated as 5 ms and the plugin's guard stops a run that breaks it
-	const double dt = cli.number("dt", 1e-3, Range{0, 0.005, false, true}, "s");
-	const std::string out = cli.text("out", ".");
-	if (!isDirectory(out)) throw InputError("--out = '" + out + "' is not an existing directory");
+	v.number({"dt", "dt", "DT", "s", "Bullet step"}, o.dt, Range{0, kSceneMaxDt, false, true});
+	v.group("Output", "");
+	v.text({"out", "", "DIR", "", "existing output directory"}, o.out);
+}
 
-	SceneDef def;
+// the built-in town as a scene configuration
+SceneConfig builtInTown(const SceneOptions& o)
+{
+	SceneConfig c;
+	SceneDef& def = c.def;
 	def.buildings = town();
-	def.model = model;
-	const bool planar = makeForceModel(model)->planar();
-	def.plates = roofPlates(def.buildings, int(nPlates), planar);
+	def.model = o.model;
+	def.plates = roofPlates(def.buildings, int(o.plates), makeForceModel(o.model)->planar());
 	def.wind.kind = SceneWind::Kind::PowerLaw;
-	def.wind.power_law.u_ref = wind;
+	def.wind.power_law.u_ref = o.wind;
 	def.wind.power_law.y_ref = 10.0;
 	def.wind.power_law.exponent = 0.14;
-	def.dt = dt;
-	def.record_every = std::max(1L, long(std::lround(0.005 / dt)));  // rows every ~5 ms
-	Scene scene(def);
-	scene.runUntil(duration);
+	def.dt = o.dt;
+	def.record_every = std::max(1L, long(std::lround(0.005 / o.dt)));  // rows every ~5 ms
+	c.duration = o.duration;
+	c.outputs.record_interval = def.record_every * o.dt;
+	return c;
+}
 
-	// everything is computed before any file appears; each file is atomic
+std::string windText(const SceneWind& w)
+{
+	char buf[160];
+	if (w.kind == SceneWind::Kind::Uniform)
+		std::snprintf(buf, sizeof buf, "uniform wind %g m/s", w.uniform_W.length());
+	else if (w.kind == SceneWind::Kind::PowerLaw)
+		std::snprintf(buf, sizeof buf, "power-law wind %g m/s at %g m (a = %g)", w.power_law.u_ref, w.power_law.y_ref, w.power_law.exponent);
+	else
+		std::snprintf(buf, sizeof buf, "log-law wind %g m/s at %g m (z0 = %g m)", w.log_law.u_ref, w.log_law.y_ref, w.log_law.z0);
+	std::string text = buf;
+	if (w.ramp > 0)
+	{
+		std::snprintf(buf, sizeof buf, ", ramped at %g m/s^2", w.ramp);
+		text += buf;
+	}
+	return text;
+}
+
+Json vectorJson(const btVector3& v)
+{
+	Json a = Json::array();
+	a.push(double(v.x()));
+	a.push(double(v.y()));
+	a.push(double(v.z()));
+	return a;
+}
+
+// the summary: the run, first impacts of the plates, and every sheet's failure and landing
+Json sceneSummary(const Scene& scene, const SceneConfig& c, const std::string& configPath)
+{
+	Json s = Json::object();
+	s.set("config", configPath.empty() ? Json() : Json(configPath));
+	s.set("model", c.def.model);
+	s.set("wind", windText(c.def.wind));
+	s.set("dt", c.def.dt);
+	s.set("duration", scene.time());
+	s.set("steps", Json(scene.steps()));
+	int hits[4] = {0, 0, 0, 0};
+	for (int i = 0; i < scene.plateCount(); ++i) ++hits[int(scene.hitKind(i))];
+	Json plates = Json::object();
+	plates.set("count", scene.plateCount());
+	Json first = Json::object();
+	for (HitKind k : {HitKind::Ground, HitKind::Building, HitKind::Plate, HitKind::None}) first.set(hitKindName(k), hits[int(k)]);
+	plates.set("first_impacts", first);
+	s.set("plates", plates);
+	Json sheets = Json::array();
+	int failed = 0, landed = 0;
+	for (int i = 0; i < scene.sheetCount(); ++i)
+	{
+		const SheetRecord& r = scene.sheetRecord(i);
+		const SheetDef& d = c.def.roofs[std::size_t(r.roof)].sheets[std::size_t(r.index)];
+		Json j = Json::object();
+		j.set("sheet", i);
+		j.set("roof", r.roof);
+		j.set("index", r.index);
+		j.set("face", d.face == 0 ? "windward" : "leeward");
+		j.set("zone", roofZoneName(r.zone));
+		j.set("cp_net", r.cp_net);
+		j.set("area", r.area);
+		j.set("strength", r.strength);
+		j.set("fasteners", Json(r.capacities.size()));
+		j.set("fasteners_broken", r.fasteners_broken);
+		j.set("failed", r.failed);
+		j.set("t_fail", r.failed ? Json(r.t_fail) : Json());
+		j.set("u_fail", r.failed ? Json(r.u_fail) : Json());
+		j.set("x_fail", r.failed ? vectorJson(r.x_fail) : Json());
+		const ImpactRecord& imp = scene.sheetImpact(i);
+		j.set("landed", imp.happened);
+		j.set("t_land", imp.happened ? Json(imp.t) : Json());
+		j.set("x_land", imp.happened ? vectorJson(imp.x_WP) : Json());
+		j.set("hit", hitKindName(scene.sheetHitKind(i)));
+		j.set("impact_speed", imp.happened ? Json(imp.speed) : Json());
+		j.set("kinetic_energy", imp.happened ? Json(imp.kinetic_energy) : Json());
+		failed += r.failed;
+		landed += imp.happened;
+		sheets.push(j);
+	}
+	Json roof = Json::object();
+	roof.set("count", scene.sheetCount());
+	roof.set("failed", failed);
+	roof.set("landed", landed);
+	roof.set("sheets", sheets);
+	s.set("roof_sheets", roof);
+	return s;
+}
+
+// every output of a run, in memory (name in --out, bytes); the one place that decides what a run writes
+std::vector<std::pair<std::string, std::string>> sceneFiles(Scene& scene, const SceneConfig& c, const std::string& configPath,
+                                                            const std::string& commandLine)
+{
 	std::vector<std::pair<std::string, std::string>> files;
-	for (int i = 0; i < scene.plateCount(); ++i)
+	if (c.outputs.trajectories)
 	{
 		char name[64];
-		std::snprintf(name, sizeof name, "/scene_plate_%02d.csv", i);
-		files.emplace_back(out + name, sceneTrajectoryCsv(scene.trajectory(i)));
+		for (int i = 0; i < scene.plateCount(); ++i)
+		{
+			std::snprintf(name, sizeof name, "scene_plate_%02d.csv", i);
+			files.emplace_back(name, sceneTrajectoryCsv(scene.trajectory(i)));
+		}
+		for (int i = 0; i < scene.sheetCount(); ++i)
+		{
+			std::snprintf(name, sizeof name, "scene_sheet_%02d.csv", i);
+			files.emplace_back(name, sceneTrajectoryCsv(scene.sheetTrajectory(i)));
+		}
 	}
-	files.emplace_back(out + "/scene_impacts.csv", impactTableCsv(scene));
-	char title[200];
-	std::snprintf(title, sizeof title, "wb_scene: %d plates, model %s, power-law wind %g m/s at 10 m (a = 0.14), t = %g s",
-	              scene.plateCount(), model.c_str(), wind, scene.time());
-	files.emplace_back(out + "/scene.png", picture(scene, title).encodePng());
-	for (const auto& f : files) writeFileAtomically(f.first, f.second);
+	files.emplace_back("scene_impacts.csv", impactTableCsv(scene));
+	if (scene.sheetCount() > 0) files.emplace_back("scene_sheets.csv", sheetTableCsv(scene));
+	Json summary = sceneSummary(scene, c, configPath);
+	recordProvenance(summary, commandLine);
+	files.emplace_back("scene_summary.json", summary.dump(2));
+	if (c.outputs.picture)
+	{
+		int failed = 0;
+		for (int i = 0; i < scene.sheetCount(); ++i) failed += scene.sheetRecord(i).failed;
+		char title[240];
+		std::string what = std::to_string(scene.plateCount()) + " plates";
+		if (scene.sheetCount() > 0) what += ", " + std::to_string(scene.sheetCount()) + " roof sheets (" + std::to_string(failed) + " failed)";
+		std::snprintf(title, sizeof title, "wb_scene: %s, model %s, %s, t = %g s", what.c_str(), c.def.model.c_str(),
+		              windText(c.def.wind).c_str(), scene.time());
+		std::vector<std::string> notes;
+		char line[160];
+		if (scene.plateCount() > 0 && configPath.empty())
+		{
+			const Plate& p0 = scene.plate(0);
+			std::snprintf(line, sizeof line, "plates %gx%gx%g m, %g kg, at rest 1 m", p0.geometry().length, p0.geometry().width,
+			              p0.geometry().thickness, p0.mass());
+			notes.push_back(line);
+			notes.push_back("above roofs 0 and 1");
+		}
+		for (const RoofDef& r : c.def.roofs)
+		{
+			std::snprintf(line, sizeof line, "roof on building %d: pitch %g deg, cpi %+g; EN 1991-1-4 Table 7.4a", r.building, r.pitch_deg, r.cpi);
+			notes.push_back(line);
+		}
+		std::snprintf(line, sizeof line, "dt = %g s", c.def.dt);
+		notes.push_back(line);
+		files.emplace_back("scene.png", picture(scene, title, notes).encodePng());
+	}
+	return files;
+}
+
+int run(int argc, char** argv)
+{
+	CLI::App app("Plates and roof sheets among box buildings in an atmospheric boundary-layer wind along +X:\n"
+	             "the built-in town (plates above two roofs) or the scene of a file (--config). Writes trajectory\n"
+	             "CSVs, the impact and roof-sheet tables, a summary JSON and a picture into --out. SI units, world\n"
+	             "axes X along-wind, Y up, Z crosswind. Bad input exits with status 2 and one line on stderr.",
+	             "wb_scene");
+	setupToolApp(app, std::string("wb_scene ") + windborneVersion());
+	SceneOptions o;
+	Cli11Options options(app);
+	visitSceneOptions(options, o);
+	if (!parseToolCommandLine(app, argc, argv, std::cout)) return 0;
+	const std::string commandLine = commandLineText(argc, argv);
+	if (!o.config.empty())
+		for (const char* name : {"--model", "--wind", "--plates", "--duration", "--dt"})
+			if (app.count(name) > 0)
+				throw InputError(std::string(name) + " cannot be combined with --config: the scene file sets it");
+	if (o.out.empty() || !isDirectory(o.out)) throw InputError("--out = '" + o.out + "' is not an existing directory");
+
+	const SceneConfig c = o.config.empty() ? builtInTown(o) : readSceneConfig(o.config);
+	Scene scene(c.def);
+	try
+	{
+		scene.runUntil(c.duration);
+	}
+	catch (const SimulationError& e)
+	{
+		throw InputError("dt = " + formatNumber(c.def.dt) + " s: the simulation stopped: " + e.what() + " (use a smaller dt)");
+	}
+
+	// everything is computed before any file appears; each file is atomic
+	const auto files = sceneFiles(scene, c, o.config, commandLine);
+	for (const auto& f : files) writeFileAtomically(o.out + "/" + f.first, f.second);
 
 	int hits[4] = {0, 0, 0, 0};
 	for (int i = 0; i < scene.plateCount(); ++i) ++hits[int(scene.hitKind(i))];
-	std::cout << "wb_scene: " << scene.plateCount() << " plates, " << scene.steps() << " steps of " << dt
-	          << " s; first impacts: ground " << hits[1] << ", building " << hits[2] << ", plate " << hits[3]
-	          << ", none " << hits[0] << "; wrote " << files.size() << " files to " << out << "\n";
+	int failed = 0;
+	for (int i = 0; i < scene.sheetCount(); ++i) failed += scene.sheetRecord(i).failed;
+	std::cout << "wb_scene: " << scene.plateCount() << " plates, " << scene.sheetCount() << " roof sheets (" << failed << " failed), "
+	          << scene.steps() << " steps of " << c.def.dt << " s; first impacts of the plates: ground " << hits[1] << ", building "
+	          << hits[2] << ", plate " << hits[3] << ", none " << hits[0] << "; wrote " << files.size() << " files to " << o.out << "\n";
 	return 0;
 }
 

@@ -218,6 +218,9 @@ std::string ConfigTable::choice(const std::string& key, const std::string& fallb
                                 const std::vector<std::string>& choices)
 {
 	const std::string value = string(key, fallback);
+	// an absent key gives the fallback, which (as for the other getters) is not checked
+	if (!has(key))
+		return value;
 	for (const auto& c : choices)
 		if (c == value)
 			return value;

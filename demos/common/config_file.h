@@ -71,7 +71,7 @@ public:
 	// A whole number in [lo, hi].
 	long long integer(const std::string& key, long long fallback, long long lo, long long hi);
 	std::string string(const std::string& key, const std::string& fallback);
-	// One of `choices`, or an error listing them.
+	// One of `choices`, or an error listing them; `fallback` when the key is absent (not checked).
 	std::string choice(const std::string& key, const std::string& fallback, const std::vector<std::string>& choices);
 	bool boolean(const std::string& key, bool fallback);
 	// An array of exactly `count` numbers (count 0: any length >= 1), each in [lo, hi].
