@@ -108,6 +108,19 @@ struct Content
 	std::vector<btVector3> points;
 };
 
+// a sheet's path as drawn: its place while attached, from its failure to its first touch of the
+// ground (or to now)
+std::vector<btVector3> sheetPath(const Scene& scene, int i)
+{
+	const SheetRecord& rec = scene.sheetRecord(i);
+	std::vector<btVector3> path;
+	if (rec.failed)
+		for (const TrajectoryRow& row : scene.sheetTrajectory(i))
+			if (row.t >= rec.t_fail && (!rec.grounded || row.t <= rec.t_ground)) path.push_back(row.x_WP);
+	path.push_back(rec.grounded ? rec.x_ground : scene.sheet(i).body()->getCenterOfMassPosition());
+	return path;
+}
+
 Content sceneContent(const Scene& scene)
 {
 	Content c;
@@ -139,16 +152,15 @@ Content sceneContent(const Scene& scene)
 	}
 	for (int i = 0; i < scene.sheetCount(); ++i)
 	{
-		const auto& rows = scene.sheetTrajectory(i);
-		const std::size_t stride = std::max<std::size_t>(1, rows.size() / 200);
-		for (std::size_t k = 0; k < rows.size(); k += stride)
+		const std::vector<btVector3> path = sheetPath(scene, i);
+		const std::size_t stride = std::max<std::size_t>(1, path.size() / 200);
+		for (std::size_t k = 0; k < path.size(); k += stride)
 		{
-			c.points.push_back(rows[k].x_WP);
-			c.box.add(rows[k].x_WP);
+			c.points.push_back(path[k]);
+			c.box.add(path[k]);
 		}
-		const btVector3 x = scene.sheet(i).body()->getCenterOfMassPosition();
-		c.points.push_back(x);
-		c.box.add(x);
+		c.points.push_back(path.back());
+		c.box.add(path.back());
 	}
 	c.box.lo.setY(0);
 	// a margin, rounded outwards to the 5 m ground grid
@@ -272,23 +284,20 @@ void drawScene(const Scene& scene, Canvas& cv, DebugDrawRenderer& dd, const Boun
 	{
 		const SheetRecord& rec = scene.sheetRecord(i);
 		const btVector3 c = rec.failed ? colourOf(scene.plateCount() + i) : btVector3(0.55, 0.55, 0.60);
+		const Plate& p = scene.sheet(i);
 		if (rec.failed)
 		{
-			std::vector<btVector3> path;
-			for (const TrajectoryRow& row : scene.sheetTrajectory(i))
-				if (row.t >= rec.t_fail) path.push_back(row.x_WP);
-			path.push_back(scene.sheet(i).body()->getCenterOfMassPosition());
+			const std::vector<btVector3> path = sheetPath(scene, i);
 			dd.setLineThickness(2);
 			dd.drawPolyline(path, c);
-			const ImpactRecord& imp = scene.sheetImpact(i);
-			if (imp.happened)
+			if (rec.grounded)
 			{
-				dd.drawMarker(imp.x_WP, btVector3(0, 0, 0), 5.5);
-				dd.drawMarker(imp.x_WP, c, 3.5);
+				dd.drawMarker(rec.x_ground, btVector3(0, 0, 0), 5.5);
+				dd.drawMarker(rec.x_ground, c, 3.5);
 			}
+			continue;
 		}
 		dd.setLineThickness(1);
-		const Plate& p = scene.sheet(i);
 		const btVector3 half(0.5 * p.geometry().length, 0.5 * p.geometry().thickness, 0.5 * p.geometry().width);
 		dd.drawBox(-half, half, p.body()->getCenterOfMassTransform(), c);
 	}
@@ -394,14 +403,14 @@ Canvas picture(Scene& scene, const std::string& title, const std::vector<std::st
 
 	// title and legend (right of the perspective view)
 	cv.fillRect(0, 0, W - 1, top - 2, Rgb{228, 230, 238});
-	cv.text(10, 8, title, Rgb{0, 0, 0}, 2);
+	cv.text(10, title.size() <= 90 ? 8 : 12, title, Rgb{0, 0, 0}, title.size() <= 90 ? 2 : 1);
 	const int rowH = 13, lx = 5 + pw + 6 + 10;
 	int ly = top + 15;
 	const int bottom = top + perspH - rowH;
 	if (scene.plateCount() > 0)
 	{
 		const int legendRows = std::min(scene.plateCount(), std::max(0, (perspH - 60) / rowH - (scene.sheetCount() ? 6 : 0)));
-		cv.text(lx, ly, "o start  * first impact  box: at end", note);
+		cv.text(lx, ly, "plates: o start  * first impact  box: at end", note);
 		ly += rowH;
 		cv.text(lx, ly, "plate  t [s]  speed [m/s]  KE [J]  hit", note);
 		ly += rowH + 2;
@@ -428,10 +437,10 @@ Canvas picture(Scene& scene, const std::string& title, const std::vector<std::st
 	{
 		int failed = 0;
 		for (int i = 0; i < scene.sheetCount(); ++i) failed += scene.sheetRecord(i).failed;
-		std::snprintf(buf, sizeof buf, "roof sheets: %d, failed %d (grey: attached)", scene.sheetCount(), failed);
+		std::snprintf(buf, sizeof buf, "roof sheets: %d, failed %d (grey: attached; * ground)", scene.sheetCount(), failed);
 		cv.text(lx, ly, buf, note);
 		ly += rowH;
-		cv.text(lx, ly, "sheet zone Cp    fail t [s] U [m/s]  landed x [m]", note);
+		cv.text(lx, ly, "sheet zone Cp  fails t [s] U [m/s]  ground x [m]", note);
 		ly += rowH + 2;
 		int shown = 0;
 		for (int i = 0; i < scene.sheetCount() && ly < bottom - 3 * rowH; ++i)
@@ -440,9 +449,8 @@ Canvas picture(Scene& scene, const std::string& title, const std::vector<std::st
 			if (!r.failed) continue;
 			const Rgb c = DebugDrawRenderer::toRgb(colourOf(scene.plateCount() + i));
 			cv.fillRect(lx, ly + 1, lx + 16, ly + 6, c);
-			const ImpactRecord& imp = scene.sheetImpact(i);
-			char landed[48] = "flying";
-			if (imp.happened) std::snprintf(landed, sizeof landed, "%7.1f %s", imp.x_WP.x(), hitKindName(scene.sheetHitKind(i)));
+			char landed[48] = "   not yet";
+			if (r.grounded) std::snprintf(landed, sizeof landed, "%7.1f", r.x_ground.x());
 			std::snprintf(buf, sizeof buf, "%3d  %s %5.2f %7.2f %6.1f  %s", i, roofZoneName(r.zone), r.cp_net, r.t_fail, r.u_fail, landed);
 			cv.text(lx + 22, ly, buf, ink);
 			ly += rowH;
@@ -497,7 +505,7 @@ void visitSceneOptions(OptionVisitor& v, SceneOptions& o)
 	v.inputFile({"config", "config", "FILE", "", "scene file (TOML): buildings, plates, roofs, wind, duration, dt, outputs",
 	             "see docs/tools/scene.md; without it the built-in town below"},
 	            o.config);
-	v.group("Built-in town (without --config)", "");
+	v.group("Built-in town (without --config; --duration and --dt also replace a file's values)", "");
 	v.choice({"model", "model", "M", "", "force model"}, o.model, forceModelNames());
 	v.number({"wind", "wind", "U", "m/s", "mean wind speed at 10 m height, power law exponent 0.14"}, o.wind, Range{0, 100, false, true});
 	v.integer({"plates", "plates", "N", "", "number of plates above the roofs of buildings 0 and 1"}, o.plates, 1, 100);
@@ -574,7 +582,7 @@ Json sceneSummary(const Scene& scene, const SceneConfig& c, const std::string& c
 	plates.set("first_impacts", first);
 	s.set("plates", plates);
 	Json sheets = Json::array();
-	int failed = 0, landed = 0;
+	int failed = 0, landed = 0, grounded = 0;
 	for (int i = 0; i < scene.sheetCount(); ++i)
 	{
 		const SheetRecord& r = scene.sheetRecord(i);
@@ -590,25 +598,30 @@ Json sceneSummary(const Scene& scene, const SceneConfig& c, const std::string& c
 		j.set("strength", r.strength);
 		j.set("fasteners", Json(r.capacities.size()));
 		j.set("fasteners_broken", r.fasteners_broken);
-		j.set("failed", r.failed);
+		j.set("failed", Json(r.failed));
 		j.set("t_fail", r.failed ? Json(r.t_fail) : Json());
 		j.set("u_fail", r.failed ? Json(r.u_fail) : Json());
 		j.set("x_fail", r.failed ? vectorJson(r.x_fail) : Json());
 		const ImpactRecord& imp = scene.sheetImpact(i);
-		j.set("landed", imp.happened);
+		j.set("landed", Json(imp.happened));
 		j.set("t_land", imp.happened ? Json(imp.t) : Json());
 		j.set("x_land", imp.happened ? vectorJson(imp.x_WP) : Json());
 		j.set("hit", hitKindName(scene.sheetHitKind(i)));
 		j.set("impact_speed", imp.happened ? Json(imp.speed) : Json());
 		j.set("kinetic_energy", imp.happened ? Json(imp.kinetic_energy) : Json());
+		j.set("grounded", Json(r.grounded));
+		j.set("t_ground", r.grounded ? Json(r.t_ground) : Json());
+		j.set("x_ground", r.grounded ? vectorJson(r.x_ground) : Json());
 		failed += r.failed;
 		landed += imp.happened;
+		grounded += r.grounded;
 		sheets.push(j);
 	}
 	Json roof = Json::object();
 	roof.set("count", scene.sheetCount());
 	roof.set("failed", failed);
 	roof.set("landed", landed);
+	roof.set("grounded", grounded);
 	roof.set("sheets", sheets);
 	s.set("roof_sheets", roof);
 	return s;
@@ -644,7 +657,9 @@ std::vector<std::pair<std::string, std::string>> sceneFiles(Scene& scene, const 
 		for (int i = 0; i < scene.sheetCount(); ++i) failed += scene.sheetRecord(i).failed;
 		char title[240];
 		std::string what = std::to_string(scene.plateCount()) + " plates";
-		if (scene.sheetCount() > 0) what += ", " + std::to_string(scene.sheetCount()) + " roof sheets (" + std::to_string(failed) + " failed)";
+		if (scene.sheetCount() > 0)
+			what = std::to_string(scene.sheetCount()) + " roof sheets (" + std::to_string(failed) + " failed)" +
+			       (scene.plateCount() > 0 ? ", " + what : std::string());
 		std::snprintf(title, sizeof title, "wb_scene: %s, model %s, %s, t = %g s", what.c_str(), c.def.model.c_str(),
 		              windText(c.def.wind).c_str(), scene.time());
 		std::vector<std::string> notes;
@@ -683,12 +698,20 @@ int run(int argc, char** argv)
 	if (!parseToolCommandLine(app, argc, argv, std::cout)) return 0;
 	const std::string commandLine = commandLineText(argc, argv);
 	if (!o.config.empty())
-		for (const char* name : {"--model", "--wind", "--plates", "--duration", "--dt"})
+		for (const char* name : {"--model", "--wind", "--plates"})
 			if (app.count(name) > 0)
 				throw InputError(std::string(name) + " cannot be combined with --config: the scene file sets it");
 	if (o.out.empty() || !isDirectory(o.out)) throw InputError("--out = '" + o.out + "' is not an existing directory");
 
-	const SceneConfig c = o.config.empty() ? builtInTown(o) : readSceneConfig(o.config);
+	SceneConfig c = o.config.empty() ? builtInTown(o) : readSceneConfig(o.config);
+	// --duration and --dt given with --config replace the file's values
+	if (!o.config.empty() && app.count("--duration") > 0) c.duration = o.duration;
+	if (!o.config.empty() && app.count("--dt") > 0)
+	{
+		c.def.dt = o.dt;
+		c.def.record_every = std::max(1L, long(std::lround(c.outputs.record_interval / o.dt)));
+		validate(c.def);
+	}
 	Scene scene(c.def);
 	try
 	{

@@ -401,6 +401,20 @@ void Scene::step()
 	}
 	updateRoofs();
 	m_world->stepSimulation(m_def.dt, 0);
+	// released sheets: the first touch of the ground (the lowest corner of the box)
+	for (std::size_t i = 0; i < m_sheets.size(); ++i)
+	{
+		SheetRecord& rec = m_sheetRecords[i];
+		if (!rec.failed || rec.grounded || !m_groundBody) continue;
+		const btTransform& X = m_sheets[i]->body()->getCenterOfMassTransform();
+		const PlateGeometry& g = m_sheets[i]->geometry();
+		const btVector3 row = X.getBasis().getRow(1);
+		const double reach = 0.5 * (std::fabs(row.x()) * g.length + std::fabs(row.y()) * g.thickness + std::fabs(row.z()) * g.width);
+		if (X.getOrigin().y() - reach > 0.02) continue;
+		rec.grounded = true;
+		rec.t_ground = time() + m_def.dt;
+		rec.x_ground = X.getOrigin();
+	}
 	// the load computed from the recorded state is the one applied in this step (an attached
 	// sheet's: the roof-pressure uplift its fasteners carry)
 	if (keep && m_plugin)
@@ -564,7 +578,7 @@ std::string sheetTableCsv(const Scene& scene)
 	std::ostringstream s;
 	s.precision(17);
 	s << "sheet,roof,index,face,zone,cp_net,area,strength,fasteners,fasteners_broken,failed,t_fail,u_fail,x_fail,y_fail,z_fail,"
-	     "landed,t_land,x_land,y_land,z_land,hit\n";
+	     "landed,t_land,x_land,y_land,z_land,hit,grounded,t_ground,x_ground,z_ground\n";
 	for (int i = 0; i < scene.sheetCount(); ++i)
 	{
 		const SheetRecord& r = scene.sheetRecord(i);
@@ -579,9 +593,13 @@ std::string sheetTableCsv(const Scene& scene)
 		const ImpactRecord& imp = scene.sheetImpact(i);
 		if (imp.happened)
 			s << "1," << imp.t << ',' << imp.x_WP.x() << ',' << imp.x_WP.y() << ',' << imp.x_WP.z() << ','
-			  << hitKindName(scene.sheetHitKind(i)) << '\n';
+			  << hitKindName(scene.sheetHitKind(i)) << ',';
 		else
-			s << "0,,,,,none\n";
+			s << "0,,,,,none,";
+		if (r.grounded)
+			s << "1," << r.t_ground << ',' << r.x_ground.x() << ',' << r.x_ground.z() << '\n';
+		else
+			s << "0,,,\n";
 	}
 	return s.str();
 }

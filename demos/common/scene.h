@@ -98,6 +98,9 @@ struct SheetRecord
 	double t_fail = 0;          // start of the step from which it flies [s]
 	double u_fail = 0;          // wind speed at the ridge height then [m/s]
 	btVector3 x_fail{0, 0, 0};  // centroid then [m]
+	bool grounded = false;      // has touched the ground since (its lowest corner at y <= 0.02 m)
+	double t_ground = 0;        // end of the step in which it first did [s]
+	btVector3 x_ground{0, 0, 0};  // centroid then [m]
 };
 
 // One trajectory row: the state at time t and the aerodynamic load computed from that state (the
@@ -204,8 +207,10 @@ std::string sceneTrajectoryCsv(const std::vector<TrajectoryRow>& rows);
 std::string impactTableCsv(const Scene& scene);
 
 // The roof-sheet table: sheet,roof,index,face,zone,cp_net,area,strength,fasteners,fasteners_broken,
-// failed,t_fail,u_fail,x_fail,y_fail,z_fail,landed,t_land,x_land,y_land,z_land,hit; one line per
-// sheet (failed/landed 0 or 1; the failure and landing columns are empty when it did not happen).
+// failed,t_fail,u_fail,x_fail,y_fail,z_fail,landed,t_land,x_land,y_land,z_land,hit,grounded,
+// t_ground,x_ground,z_ground; one line per sheet (failed/landed/grounded 0 or 1; landed: its first
+// contact with anything once in free flight, hit what it was; grounded: its first touch of the
+// ground; the columns of what did not happen are empty).
 std::string sheetTableCsv(const Scene& scene);
 
 // The benchmark scene: n plates (1.0 x 1.0 x 0.0254 m, 3 kg) on a cubic lattice with `spacing`

@@ -31,7 +31,7 @@ btVector3 vec3(ConfigTable& t, const std::string& key, const btVector3& fallback
 // a key that belongs to another choice of the table ("exponent" with profile = "log")
 void refuseForeign(ConfigTable& t, const std::string& key, const std::string& why)
 {
-	if (const ConfigNode* n = t.node(key)) throw InputError(n->where() + ": " + t.describe(key) + " does not apply: " + why);
+	if (const ConfigNode* n = t.node(key)) throw InputError(n->where() + ": " + key + " in " + t.context() + " does not apply: " + why);
 }
 
 bool planarModel(const std::string& name)
@@ -111,8 +111,8 @@ PlateDef readPlate(ConfigTable& t, const std::string& sceneModel, std::string& m
 	p.geometry.width = t.number("width", p.geometry.width, 1e-3, 100, "m");
 	p.geometry.thickness = t.number("thickness", p.geometry.thickness, 1e-4, 10, "m");
 	if (t.has("mass") && t.has("density"))
-		throw InputError(t.source().member("density")->where() + ": " + t.describe("density") +
-		                 ": give either mass or density in " + t.context() + ", not both");
+		throw InputError(t.source().member("density")->where() + ": density in " + t.context() +
+		                 " does not apply: give either mass or density, not both");
 	p.mass = t.number("mass", p.mass, 1e-6, 1e5, "kg");
 	p.density = t.number("density", 0.0, 1e-3, 1e5, "kg/m^3");
 	const double pitch = t.number("pitch", 0.0, -180, 180, "deg");
@@ -142,6 +142,16 @@ PlateDef readPlate(ConfigTable& t, const std::string& sceneModel, std::string& m
 	return p;
 }
 
+// a number in (0, hi]
+double positive(ConfigTable& t, const std::string& key, double fallback, double hi, const char* unit)
+{
+	const double v = t.number(key, fallback, 0, hi, unit);
+	if (!(v > 0))
+		throw InputError(t.source().member(key)->where() + ": " + key + " = 0 " + unit + " in " + t.context() +
+		                 " is out of range: must be in (0, " + std::to_string(long(hi)) + "] " + unit);
+	return v;
+}
+
 // the fastener and capacity keys shared by [roof.grid] and [[roof.sheet]]
 void readFastening(ConfigTable& t, SheetDef& s)
 {
@@ -157,7 +167,7 @@ void readFastening(ConfigTable& t, SheetDef& s)
 	}
 	else
 		t.alsoKnown({"fasteners"});
-	s.capacity = t.number("capacity", s.capacity, 1e-9, 1e7, "N");
+	s.capacity = positive(t, "capacity", s.capacity, 1e7, "N");
 	s.capacity_cov = t.number("capacity_cov", s.capacity_cov, 0, 1);
 }
 
@@ -218,7 +228,13 @@ void readRoof(ConfigTable& t, RoofDef& roof, const SceneDef& def, Places& places
 		s.mass = st.number("mass", s.mass, 1e-6, 1e5, "kg");
 		readFastening(st, s);
 		if (st.has("capacities"))
-			s.capacities = st.numbers("capacities", 0, 1e-9, 1e7, "N");
+		{
+			s.capacities = st.numbers("capacities", 0, 0, 1e7, "N");
+			for (double c : s.capacities)
+				if (!(c > 0))
+					throw InputError(n->member("capacities")->where() + ": capacities in " + st.context() +
+					                 " is out of range: every capacity must be > 0 N");
+		}
 		else
 			st.alsoKnown({"capacities"});
 		st.finish();

@@ -12,6 +12,7 @@
 namespace {
 
 using namespace wb::testing_tools;
+using wb::Json;
 
 TEST(WbSceneCli, BadValuesExitTwoWithOneLineNamingTheOption)
 {
@@ -51,7 +52,12 @@ TEST(WbSceneCli, ShortRunWritesConsistentFiles)
 	std::set<std::string> names;
 	for (const std::string& n : dir.entries()) names.insert(n);
 	EXPECT_EQ(names, (std::set<std::string>{"scene_plate_00.csv", "scene_plate_01.csv", "scene_plate_02.csv",
-	                                         "scene_impacts.csv", "scene.png"}));
+	                                         "scene_impacts.csv", "scene_summary.json", "scene.png"}));
+	const Json summary = readJson(dir.file("scene_summary.json"));
+	EXPECT_EQ(summary["plates"]["count"].asNumber(), 3);
+	EXPECT_EQ(summary["roof_sheets"]["count"].asNumber(), 0);
+	EXPECT_TRUE(summary["config"].isNull());
+	EXPECT_NE(summary["command_line"].asString().find("--plates 3"), std::string::npos);
 	for (int i = 0; i < 3; ++i)
 	{
 		const Csv csv = readCsv(dir.file("scene_plate_0" + std::to_string(i) + ".csv"));
