@@ -228,6 +228,22 @@ TEST(RoofFailure, SheetThatLosesSomeFastenersStillHolds)
 	EXPECT_LT((scene.sheet(0).body()->getCenterOfMassPosition() - x0).length(), 1e-3);
 }
 
+TEST(RoofFailure, FastenersWeakerThanTheSheetsWeightBreakInBulletsSolverWithoutWind)
+{
+	// no wind: the withdrawal load is negative (the sheet bears on its fasteners) and the roof model
+	// breaks nothing; Bullet's constraints carry the 57 N weight and each one's threshold
+	// (capacity dt) of 1 N lets the solver break them within a few steps
+	SceneDef def = rampScene(0.0, 0.0);
+	SheetDef weak = middleSheet(-1, 1.0), strong = middleSheet(1, 500);
+	def.roofs[0].sheets = {weak, strong};
+	Scene scene(def);
+	scene.runUntil(0.05);
+	EXPECT_EQ(scene.sheetRecord(0).fasteners_broken, 4);
+	EXPECT_TRUE(scene.sheetRecord(0).failed);
+	EXPECT_EQ(scene.sheetRecord(1).fasteners_broken, 0);
+	EXPECT_FALSE(scene.sheetRecord(1).failed);
+}
+
 TEST(RoofFailure, WithScatterTheFailureOrderFollowsTheSheetStrengths)
 {
 	const double a = 5.0, dt = 1e-3;
