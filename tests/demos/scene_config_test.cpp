@@ -156,6 +156,39 @@ TEST(SceneConfig, BadValuesNameTheKeyThePlaceAndTheRange)
 	          std::string::npos);
 }
 
+TEST(SceneConfig, WindProfilesAndRampGiveTheStatedSpeedAtTheReferenceHeight)
+{
+	const btVector3 ref(0, 10, 0), low(0, 2, 0);
+	SceneConfig log = sceneConfigFrom(config::parseConfigText("[wind]\nprofile = \"log\"\nspeed = 30\nroughness = 0.3\n", "s.toml"));
+	Scene logScene(log.def);
+	EXPECT_NEAR(logScene.wind().velocityAt(0, ref).x(), 30, 1e-12);
+	EXPECT_NEAR(logScene.wind().velocityAt(0, low).x(), 30 * std::log(2 / 0.3) / std::log(10 / 0.3), 1e-12);
+	SceneConfig power = sceneConfigFrom(config::parseConfigText("[wind]\nspeed = 30\nexponent = 0.25\nramp = 2\n", "s.toml"));
+	Scene powerScene(power.def);
+	// ramped: 2 m/s^2 x 3 s = 6 m/s at 10 m, the profile's shape kept; held at 30 m/s from t = 15 s
+	EXPECT_NEAR(powerScene.wind().velocityAt(3, ref).x(), 6, 1e-12);
+	EXPECT_NEAR(powerScene.wind().velocityAt(3, low).x(), 6 * std::pow(0.2, 0.25), 1e-12);
+	EXPECT_NEAR(powerScene.wind().velocityAt(20, ref).x(), 30, 1e-12);
+}
+
+TEST(SceneConfig, PlateWithModelNoneFallsFreelyBesideAQs3dPlateBlownDownwind)
+{
+	const std::string text = "duration = 0.5\n[wind]\nprofile = \"uniform\"\nspeed = 20\n"
+	                         "[[plate]]\nposition = [0, 50, 0]\nmodel = \"none\"\n"
+	                         "[[plate]]\nposition = [0, 50, 5]\npitch = 30\n";
+	SceneConfig c = sceneConfigFrom(config::parseConfigText(text, "s.toml"));
+	ASSERT_EQ(c.def.plate_models, (std::vector<std::string>{"none", ""}));
+	Scene scene(c.def);
+	scene.runUntil(c.duration);
+	const btVector3 x0 = scene.plate(0).body()->getCenterOfMassPosition();
+	// no aerodynamic load: only gravity, which Bullet integrates as v += g dt, x += v dt
+	const long n = scene.steps();
+	const double dt = c.def.dt;
+	EXPECT_NEAR(x0.y(), 50 - 9.81 * dt * dt * double(n) * double(n + 1) / 2, 1e-9);
+	EXPECT_NEAR(x0.x(), 0, 1e-12);
+	EXPECT_GT(scene.plate(1).body()->getCenterOfMassPosition().x(), 0.5);
+}
+
 TEST(SceneConfig, BuiltInTownOptionsAreRefusedWithConfig)
 {
 	TempDir dir("wb_scene_mix");
