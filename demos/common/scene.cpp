@@ -317,11 +317,12 @@ double Scene::roofWindSpeed(int r, double t) const
 // model once it is liftoff_height off its place
 void Scene::updateRoofs()
 {
-	const double t = time(), g = 9.81;
+	const double t = time();
 	for (std::size_t i = 0; i < m_sheets.size(); ++i)
 	{
 		SheetState& st = m_sheetState[i];
 		SheetRecord& rec = m_sheetRecords[i];
+		if (rec.failed && !st.lifting) continue;  // in free flight
 		const double U = roofWindSpeed(rec.roof, t);
 		const double q = 0.5 * m_def.air_density * U * U;
 		const double uplift = -rec.cp_net * q * rec.area;  // along n [N]
@@ -330,7 +331,6 @@ void Scene::updateRoofs()
 		if (rec.failed)
 		{
 			// lift-off: the roof pressure acts until the sheet is liftoff_height off its place
-			if (st.pluginIndex >= 0 || !st.lifting) continue;
 			const double height = (body->getCenterOfMassPosition() - rec.x_fail).dot(st.place.n_W);
 			if (height < m_def.roofs[std::size_t(rec.roof)].liftoff_height)
 			{
@@ -353,7 +353,7 @@ void Scene::updateRoofs()
 				f.reset();
 				++rec.fasteners_broken;
 			}
-		const double load = uplift + m_sheets[i]->mass() * g * -st.place.n_W.y();  // minus m g cos(pitch)
+		const double load = uplift + m_sheets[i]->mass() * m_world->getGravity().dot(st.place.n_W);  // minus m g cos(pitch)
 		bool broke = true;
 		while (broke && rec.fasteners_broken < int(st.fasteners.size()))
 		{
