@@ -125,26 +125,31 @@ SheetCp sheetCp(const RoofGeometry& g, const RoofDef& roof, const SheetDef& shee
 		double x0, x1, z0, z1;
 	};
 	const double strip = 0.1 * g.e, end = 0.25 * g.e, zMid = 0.5 * (g.z_min + g.z_max);
-	std::vector<Rect> zones;
+	std::array<Rect, 4> zones{};
+	std::size_t count = 0;
 	if (sheet.face == 0)
 	{
 		const double xs = std::min(g.x_eave0 + strip, g.x_ridge);
 		const double zf0 = std::min(g.z_min + end, zMid), zf1 = std::max(g.z_max - end, zMid);
-		zones = {{RoofZone::F, g.x_eave0, xs, g.z_min, zf0},
-		         {RoofZone::F, g.x_eave0, xs, zf1, g.z_max},
-		         {RoofZone::G, g.x_eave0, xs, zf0, zf1},
-		         {RoofZone::H, xs, g.x_ridge, g.z_min, g.z_max}};
+		zones[count++] = {RoofZone::F, g.x_eave0, xs, g.z_min, zf0};
+		zones[count++] = {RoofZone::F, g.x_eave0, xs, zf1, g.z_max};
+		zones[count++] = {RoofZone::G, g.x_eave0, xs, zf0, zf1};
+		zones[count++] = {RoofZone::H, xs, g.x_ridge, g.z_min, g.z_max};
 	}
 	else
 	{
 		const double xs = std::min(g.x_ridge + strip, g.x_eave1);
-		zones = {{RoofZone::J, g.x_ridge, xs, g.z_min, g.z_max}, {RoofZone::I, xs, g.x_eave1, g.z_min, g.z_max}};
+		zones[count++] = {RoofZone::J, g.x_ridge, xs, g.z_min, g.z_max};
+		zones[count++] = {RoofZone::I, xs, g.x_eave1, g.z_min, g.z_max};
 	}
 	double area = 0, sum = 0, best = -1;
 	SheetCp out;
 	std::array<double, 5> byZone{};
-	for (const Rect& r : zones)
+	for (std::size_t k = 0; k < count; ++k)
+	{
+		const Rect& r = zones[k];
 		byZone[std::size_t(r.zone)] += overlap(p.x0, p.x1, r.x0, r.x1) * overlap(p.z0, p.z1, r.z0, r.z1);
+	}
 	for (std::size_t k = 0; k < byZone.size(); ++k)
 	{
 		if (byZone[k] <= 0) continue;
