@@ -180,8 +180,13 @@ void readRoof(ConfigTable& t, RoofDef& roof, const SceneDef& def, Places& places
 	roof.liftoff_height = t.number("liftoff_height", roof.liftoff_height, 1e-3, 100, "m");
 	roof.seed = std::uint64_t(t.integer("seed", 1, 0, std::numeric_limits<long long>::max()));
 	if (roof.building >= int(def.buildings.size()))
-		throw InputError(t.source().member("building")->where() + ": " + t.describe("building") +
-		                 " is out of range: must be in [0, " + std::to_string(int(def.buildings.size()) - 1) + "] (a [[building]] of the scene)");
+	{
+		const ConfigNode* at = t.source().member("building");
+		const std::string range = def.buildings.empty() ? "the scene has no [[building]]"
+		                                                : "must be in [0, " + std::to_string(int(def.buildings.size()) - 1) + "] (a [[building]] of the scene)";
+		throw InputError((at ? at->where() : t.source().where()) + ": building = " + std::to_string(roof.building) + " in " +
+		                 t.context() + " is out of range: " + range);
+	}
 	const RoofGeometry g = roofGeometry(roof, def.buildings[std::size_t(roof.building)]);
 	if (const ConfigNode* gridNode = t.table("grid"))
 	{

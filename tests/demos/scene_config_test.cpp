@@ -150,8 +150,10 @@ TEST(SceneConfig, BadValuesNameTheKeyThePlaceAndTheRange)
 	std::string foreign = kRampHouse;
 	foreign.replace(foreign.find("ramp = 5.0"), 10, "exponent = 0.2");
 	EXPECT_NE(errorOf(foreign).find("scene.toml:5: exponent in [wind] does not apply: a uniform wind has no profile"), std::string::npos) << errorOf(foreign);
-	EXPECT_NE(errorOf("[[roof]]\nbuilding = 0\n").find("building = 0 in [[roof]] 1 (scene.toml:2) is out of range"), std::string::npos)
-		<< errorOf("[[roof]]\nbuilding = 0\n");
+	EXPECT_EQ(errorOf("[[roof]]\nbuilding = 0\n"),
+	          "scene.toml:2: building = 0 in [[roof]] 1 is out of range: the scene has no [[building]]");
+	EXPECT_EQ(errorOf("[[building]]\n[[roof]]\nbuilding = 3\n"),
+	          "scene.toml:3: building = 3 in [[roof]] 1 is out of range: must be in [0, 0] (a [[building]] of the scene)");
 	EXPECT_NE(errorOf("[wind]\nprofile = \"gusty\"\n").find("profile = 'gusty' in [wind] is not one of: uniform, power, log"),
 	          std::string::npos);
 }
