@@ -154,6 +154,9 @@ TEST(SceneConfig, BadValuesNameTheKeyThePlaceAndTheRange)
 	          "scene.toml:2: building = 0 in [[roof]] 1 is out of range: the scene has no [[building]]");
 	EXPECT_EQ(errorOf("[[building]]\n[[roof]]\nbuilding = 3\n"),
 	          "scene.toml:3: building = 3 in [[roof]] 1 is out of range: must be in [0, 0] (a [[building]] of the scene)");
+	EXPECT_NE(errorOf("duration = 2\ndurration = 3\n").find("scene.toml:2: unknown key 'durration' in top level: known keys are"),
+	          std::string::npos)
+		<< errorOf("durration = 3\n");
 	EXPECT_NE(errorOf("[wind]\nprofile = \"gusty\"\n").find("profile = 'gusty' in [wind] is not one of: uniform, power, log"),
 	          std::string::npos);
 }
@@ -189,6 +192,15 @@ TEST(SceneConfig, PlateWithModelNoneFallsFreelyBesideAQs3dPlateBlownDownwind)
 	EXPECT_NEAR(x0.y(), 50 - 9.81 * dt * dt * double(n) * double(n + 1) / 2, 1e-9);
 	EXPECT_NEAR(x0.x(), 0, 1e-12);
 	EXPECT_GT(scene.plate(1).body()->getCenterOfMassPosition().x(), 0.5);
+}
+
+TEST(SceneConfig, HelpNamesTheConfigOptionExitsZeroAndWritesNothing)
+{
+	TempDir dir("wb_scene_help");
+	const ToolRun r = runTool("wb_scene", {"--out", dir.path(), "--help"}, dir);
+	EXPECT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_NE(r.out.find("--config FILE"), std::string::npos) << r.out;
+	EXPECT_TRUE(dir.entries().empty());
 }
 
 TEST(SceneConfig, BuiltInTownOptionsAreRefusedWithConfig)
