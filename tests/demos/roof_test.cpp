@@ -277,4 +277,30 @@ TEST(RoofFailure, WithScatterTheFailureOrderFollowsTheSheetStrengths)
 	EXPECT_GT(scene.sheetRecord(byStrength[4]).strength, 1.1 * scene.sheetRecord(byStrength[0]).strength);
 }
 
+TEST(RoofFailure, SameSeedGivesTheSameFailuresBitForBitAndAnotherSeedOthers)
+{
+	auto failures = [](std::uint64_t seed) {
+		SceneDef def = rampScene(10.0, 100);
+		for (int k = 0; k < 3; ++k)
+		{
+			SheetDef s = middleSheet(-1.0 + k, 250);
+			s.capacity_cov = 0.3;
+			def.roofs[0].sheets.push_back(s);
+		}
+		def.roofs[0].seed = seed;
+		Scene scene(def);
+		scene.runUntil(6.0);
+		std::vector<double> out;
+		for (int i = 0; i < scene.sheetCount(); ++i)
+		{
+			const btVector3 x = scene.sheet(i).body()->getCenterOfMassPosition();
+			out.insert(out.end(), {scene.sheetRecord(i).t_fail, x.x(), x.y(), x.z()});
+		}
+		return out;
+	};
+	const std::vector<double> a = failures(11), b = failures(11), c = failures(12);
+	EXPECT_EQ(a, b);
+	EXPECT_NE(a, c);
+}
+
 }  // namespace
