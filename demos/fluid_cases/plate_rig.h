@@ -36,7 +36,7 @@ struct RigSettings
 	double ti = 0.0;            // inflow turbulence intensity (-)
 	double tl = 0.0;            // its integral scale / L (0 without turbulence)
 	// 3D: the plate's shift along Z from the box centre, in cells (the tips' sub-cell position,
-	// which a rotation about Z never changes; docs/validation/forced-rotation.md, "Where the tips sit in their cell")
+	// which a rotation about Z never changes; data/validation/forced-rotation/runs.md, "Where the tips sit in their cell")
 	double zShift = 0.0;
 	std::vector<std::pair<std::string, double>> checkpointSettings() const
 	{
@@ -70,7 +70,7 @@ struct PlateRig
 	std::shared_ptr<InflowTurbulence> turbulence;  // --ti > 0 only
 	std::unique_ptr<ImmersedBoundary> ibm;
 	int id = -1;
-	// C_D, C_L, C_M of the last step's loads (qs-models.md section 2 with w = +X)
+	// C_D, C_L, C_M of the last step's loads (docs/models/static-coefficients.md with w = +X)
 	std::array<double, 3> coefficients() const
 	{
 		const BodyLoads& Ld = ibm->loads(id);

@@ -164,17 +164,32 @@ void bindScene(py::module_& m)
 	    .def_readwrite("exponent", &PowerLawParams::exponent, "exponent [-] (default 0.14)");
 	vecField(power, "direction", &PowerLawParams::direction, "wind direction in world (default (1, 0, 0))");
 
-	py::class_<SceneWind> wind(m, "SceneWind", "The wind of a scene: kind 'power_law' (default) or 'uniform'.");
+	py::class_<LogLawParams> logLaw(m, "LogLaw", "Log-law wind profile U(y) = u_ref ln((y - d) / z0) / ln((y_ref - d) / z0).");
+	logLaw.def(py::init([](const py::kwargs& kw) { return withFields(LogLawParams{}, kw, "LogLaw"); }))
+	    .def_readwrite("u_ref", &LogLawParams::u_ref, "speed at y_ref [m/s] (default 20)")
+	    .def_readwrite("y_ref", &LogLawParams::y_ref, "reference height [m] (default 10)")
+	    .def_readwrite("z0", &LogLawParams::z0, "roughness length [m] (default 0.03)")
+	    .def_readwrite("d", &LogLawParams::d, "zero-plane displacement [m] (default 0)");
+	vecField(logLaw, "direction", &LogLawParams::direction, "wind direction in world (default (1, 0, 0))");
+
+	py::class_<SceneWind> wind(m, "SceneWind", "The wind of a scene: kind 'power_law' (default), 'log_law' or 'uniform'.");
 	wind.def(py::init([](const py::kwargs& kw) { return withFields(SceneWind{}, kw, "SceneWind"); }))
 	    .def_property(
-	        "kind", [](const SceneWind& w) { return w.kind == SceneWind::Kind::Uniform ? "uniform" : "power_law"; },
-	        [](SceneWind& w, const std::string& k) {
-		        if (k != "uniform" && k != "power_law")
-			        throw InputError("wind.kind = '" + k + "' is not accepted: must be one of uniform, power_law");
-		        w.kind = k == "uniform" ? SceneWind::Kind::Uniform : SceneWind::Kind::PowerLaw;
+	        "kind",
+	        [](const SceneWind& w) {
+		        return w.kind == SceneWind::Kind::Uniform ? "uniform" : w.kind == SceneWind::Kind::LogLaw ? "log_law" : "power_law";
 	        },
-	        "'uniform' or 'power_law'")
-	    .def_readwrite("power_law", &SceneWind::power_law, "PowerLaw profile (kind 'power_law')");
+	        [](SceneWind& w, const std::string& k) {
+		        if (k == "uniform") w.kind = SceneWind::Kind::Uniform;
+		        else if (k == "power_law") w.kind = SceneWind::Kind::PowerLaw;
+		        else if (k == "log_law") w.kind = SceneWind::Kind::LogLaw;
+		        else throw InputError("wind.kind = '" + k + "' is not accepted: must be one of uniform, power_law, log_law");
+	        },
+	        "'uniform', 'power_law' or 'log_law'")
+	    .def_readwrite("power_law", &SceneWind::power_law, "PowerLaw profile (kind 'power_law')")
+	    .def_readwrite("log_law", &SceneWind::log_law, "LogLaw profile (kind 'log_law')")
+	    .def_readwrite("ramp", &SceneWind::ramp,
+	                   "storm ramp [m/s^2], >= 0 (default 0: steady): the field is scaled by min(ramp t / U_ref, 1)");
 	vecField(wind, "uniform_W", &SceneWind::uniform_W, "u_air_W everywhere [m/s] (kind 'uniform'; default (20, 0, 0))");
 
 	py::class_<SceneDef> def(m, "SceneDef",

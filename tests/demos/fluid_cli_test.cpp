@@ -236,7 +236,7 @@ TEST(FluidCli, ForcedRotationPerRotationMoments)
 	const auto bad = runTool("wb_fluid", {"forced-rotation", "--dim", "2", "--n", "6", "--phase-bins", "1", "--out", dir.file("bad")}, dir);
 	EXPECT_EQ(bad.exitCode, 2);
 	EXPECT_NE(bad.err.find("--phase-bins = 1 is out of range: must be in [2, 360]"), std::string::npos) << bad.err;
-	// a negative transient used to reach the solver as a negative step
+	// a negative transient is refused before it can reach the solver as a negative step
 	const auto neg = runTool("wb_fluid", {"forced-rotation", "--dim", "2", "--n", "6", "--transient", "-1", "--out", dir.file("neg")}, dir);
 	EXPECT_EQ(neg.exitCode, 2);
 	EXPECT_NE(neg.err.find("--transient = -1 is out of range: must be >= 0 (rotations)"), std::string::npos) << neg.err;
@@ -429,7 +429,7 @@ TEST(FluidCli, ForcedRotationNumericsDefaultsAreRecorded)
 // (QUICK, 0.3-cell retraction, slip wall, 9 L x 6 L x 4 L box) at L/10, 1 transient + 1 measured
 // rotation, FFTW_ESTIMATE plans and one thread (deterministic for a build). Measured:
 // C_M = +0.0334 at omega* 0.4 and -0.082 at 1.2, C_L -0.50 and -0.97, C_D 1.35 and 1.58; at L/12
-// with two rotations +0.0356 and -0.081 (docs/validation/forced-rotation.md, "3D square plate, slip wall").
+// with two rotations +0.0356 and -0.081 (data/validation/forced-rotation/runs.md, "3D square plate, slip wall").
 // A body-fitted OpenFOAM k-omega SST reference on the same plate at L/12 gives C_M +0.038 and
 // -0.054, C_L -0.40 and -0.67, C_D 1.18 and 1.39. The no-slip plate (--wall no-slip) gives +0.0079 and
 // -0.104 here, with C_D 0.82 and 0.97: the bounds below tell the two wall conditions apart.
@@ -511,7 +511,7 @@ TEST(FluidCli, ForcedRotationInflowTurbulence)
 	EXPECT_NE(r.err.find("--ti = -0.1 is out of range: must be in [0, 1]"), std::string::npos) << r.err;
 }
 
-// free rotation about the span axis (fluid-benchmarks.md C.6), 2D L/12 in a 10 L x 6 L box with
+// free rotation about the span axis (Iversen 1979), 2D L/12 in a 10 L x 6 L box with
 // central advection, no edge retraction and a no-slip plate (--advection central --retraction 0 --wall no-slip), where the forced-rotation
 // mean moment crosses zero at omega* = 0.66 (C_M +0.022 at 0.3, +0.007 at 0.6, -0.010 at 0.75,
 // -0.031 at 0.9; measured with wb_fluid forced-rotation --sweep 1 in the same box): a heavy plate (I* = 2) started below the zero speeds up, one started above slows down,

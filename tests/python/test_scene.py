@@ -90,6 +90,16 @@ def test_power_law_wind_closed_form():
     assert s.wind_at((0.0, 0.0, 0.0)) == [0.0, 0.0, 0.0]
 
 
+def test_log_law_wind_and_ramp_closed_forms():
+    scene = windborne.SceneDef(wind=windborne.SceneWind(kind="log_law", ramp=2.0))
+    assert scene.wind.kind == "log_law"
+    s = windborne.Scene(scene)
+    # U(y) = u_ref ln(y / z0) / ln(y_ref / z0), z0 = 0.03 m, d = 0; scaled by min(ramp t / u_ref, 1)
+    s.step(1000)
+    u = s.wind_at((0.0, 30.0, 0.0))
+    assert u[0] == pytest.approx(min(2.0 * s.time / 20.0, 1.0) * 20.0 * math.log(30 / 0.03) / math.log(10 / 0.03), rel=1e-12)
+
+
 def test_plate_in_wind_is_carried_downwind():
     scene = windborne.SceneDef(model="qs3d")
     scene.add_plate(windborne.PlateDef(x_WP=(0, 12, 0), q_WP=(math.cos(0.25), 0, 0, math.sin(0.25))))
@@ -110,7 +120,7 @@ def test_bad_definitions_raise_value_error_naming_the_field():
         windborne.Scene(d)
     with pytest.raises(ValueError, match=r"^PlateDef has no field 'bogus'$"):
         windborne.PlateDef(bogus=1)
-    with pytest.raises(ValueError, match=r"^wind.kind = 'gusty' is not accepted"):
+    with pytest.raises(ValueError, match=r"^wind.kind = 'gusty' is not accepted: must be one of uniform, power_law, log_law$"):
         windborne.SceneWind(kind="gusty")
     s = windborne.Scene(windborne.SceneDef())
     with pytest.raises(ValueError, match=r"^plate = 0 is out of range"):

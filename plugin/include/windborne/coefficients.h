@@ -1,12 +1,12 @@
 // windborne: flat-plate aerodynamic coefficients shared by the quasi-steady models.
 //
-// Static coefficients (qs-models.md section 3): Hoerner's separated-flow normal force scaled to
+// Static coefficients (docs/models/static-coefficients.md): Hoerner's separated-flow normal force scaled to
 // the broadside value C_N90, the Rayleigh/Kirchhoff centre of pressure, and their drag / lift /
 // moment projections in the 2D convention of section 2 (drag along the relative wind w, lift
 // along Z x w, moment about +Z, alpha = wrap(beta - theta)).
 //
-// Rotating-plate cycle-mean and rms coefficients (section 4) as functions of |omega*|: either the
-// ESTIMATE defaults of the specification or a table loaded from CSV.
+// Rotating-plate cycle-mean and rms coefficients as functions of |omega*|: either the
+// ESTIMATE defaults of docs/models/static-coefficients.md or a table loaded from CSV.
 #ifndef WINDBORNE_COEFFICIENTS_H
 #define WINDBORNE_COEFFICIENTS_H
 
@@ -24,7 +24,7 @@ namespace wb {
 constexpr double kCn90Default = 1.17;
 // Relative speeds below this give exactly zero load (no direction can be defined) [m/s].
 constexpr double kMinRelativeSpeed = 1e-12;
-// Floor of V in omega* = omega L / V [m/s] (qs-models.md section 2).
+// Floor of V in omega* = omega L / V [m/s] (docs/models/static-coefficients.md).
 constexpr double kOmegaStarSpeedFloor = 1e-6;
 
 // |cos alpha| at or below this is broadside: the centre-of-pressure offset is taken as zero
@@ -60,7 +60,7 @@ struct PlateCoefficients {
 	double cm = 0;  // about +Z, reference length L
 };
 
-// Static coefficients (section 3): C_Ds = C_N |sin a|, C_Ls = C_N cos a sgn(sin a),
+// Static coefficients: C_Ds = C_N |sin a|, C_Ls = C_N cos a sgn(sin a),
 // C_Ms = -C_N (e/L) sgn(sin 2a).
 PlateCoefficients staticCoefficients(double alpha, double cn90 = kCn90Default);
 // The same from sin alpha and cos alpha (what the models use: no atan2, no sin/cos).
@@ -70,7 +70,7 @@ PlateCoefficients staticCoefficientsSinCos(double sinA, double cosA, double cn90
 // (0.6314 for C_N90 = 1.17). Computed numerically once (composite Simpson, error < 1e-13).
 double meanStaticDrag(double cn90 = kCn90Default);
 
-// Vector form of the static load on a rectangular plate (section 3, the QS3D static part):
+// Vector form of the static load on a rectangular plate (the QS3D static part):
 // F_N = q A C_N sgn(Wv.n) n applied at r_cp = e u_up, M = r_cp x F_N, where n is the plate normal
 // (body y), u_up the unit in-plane vector toward the upwind edge (minus the in-plane part of Wv,
 // normalised) and e uses the planform chord along u_up. Wind along the normal (in-plane part
@@ -90,7 +90,7 @@ StaticPlateLoad staticPlateLoad(const btVector3& Wv_W, const btMatrix3x3& R_WP,
 // (ux, uz) (components along body x and body z, any length > 0).
 double planformChord(const PlateGeometry& g, double ux, double uz);
 
-// Cycle-mean and rms coefficients of a plate rotating at omega* (section 4) [-].
+// Cycle-mean and rms coefficients of a plate rotating at omega* [-].
 struct RotatingValues {
 	double cd_mean = 0, cl_mean = 0, cm_mean = 0;  // Cbar_D, Cbar_L (magnitude), Cbar_M
 	double cd_rms = 0, cl_rms = 0, cm_rms = 0;     // Crms about zero
@@ -109,7 +109,7 @@ struct RotatingRow {
 };
 
 // Rotating-plate coefficients as functions of |omega*|.
-// Default-constructed: the ESTIMATE fits of qs-models.md section 4 (built from the seed's stated
+// Default-constructed: the ESTIMATE fits of docs/models/static-coefficients.md (built from the seed's stated
 // constraints, not read off its Figs 6-7; factor-2 uncertainty on the lift and moment means):
 //   Cbar_D = 0.63 + 0.60 (1 - exp(-w/0.6)),  Crms_D = sqrt(Cbar_D^2 + 0.41^2)
 //   Cbar_L = 0.90 (1 - exp(-w/0.4)),         Crms_L = sqrt(Cbar_L^2 + 0.49^2)
@@ -136,7 +136,7 @@ public:
 	RotatingSinusoid sinusoidAt(double omegaStar) const;
 	// True for the ESTIMATE defaults (tools print this in their summaries).
 	bool isEstimate() const { return m_rows.empty(); }
-	// "ESTIMATE (qs-models.md section 4 defaults)" or the table's file name.
+	// "ESTIMATE (docs/models/static-coefficients.md defaults)" or the table's file name.
 	const std::string& source() const { return m_source; }
 	const std::vector<RotatingRow>& rows() const { return m_rows; }
 
