@@ -62,7 +62,10 @@ def test_fly_equals_wb_flight_output(case, run_tool, tmp_path):
     with open(tmp_path / "summary.json") as f:
         summary = json.load(f)
     assert flight.summary["command_line"] == " ".join(["wb_flight", *args])
-    del summary["command_line"], flight.summary["command_line"]
+    # the version is each binary's own build (equal when they are built together)
+    assert flight.summary["version"] == windborne.__version__ and summary["version"]
+    for key in ("command_line", "version"):
+        summary[key] = flight.summary[key]
     assert flight.summary == summary
     # same key order and same int/float types as json.load of the file
     assert list(flight.summary) == list(summary)

@@ -27,7 +27,10 @@ def test_sweep_flights_equal_wb_sweep_flight_files(run_tool, tmp_path):
         with open(f"{stem}_summary.json") as fh:
             summary = json.load(fh)
         assert f.summary["command_line"] == "wb_sweep --alpha0-list 60,-30 --duration 1.5 --jobs 2 --wind 25"
-        del summary["command_line"], f.summary["command_line"]
+        # the version is each binary's own build (equal when they are built together)
+        assert f.summary["version"] == windborne.__version__ and summary["version"]
+        for key in ("command_line", "version"):
+            summary[key] = f.summary[key]
         assert json.dumps(f.summary) == json.dumps(summary)
         expected = read_csv_columns(f"{stem}_traj.csv")
         assert list(f.trajectory) == list(expected)
