@@ -6,6 +6,7 @@ add_library(windborne_cfd
   src/cfd_model.cpp
   src/fluid_wind_field.cpp
   src/options.cpp
+  src/turbulent_wind.cpp
 )
 add_library(windborne::cfd ALIAS windborne_cfd)
 target_include_directories(windborne_cfd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
