@@ -1,22 +1,11 @@
 #include "windborne/cfd/turbulent_wind.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "windborne/errors.h"
 
 namespace wb::cfd {
 namespace {
-
-// an rms ratio in (0, 2]
-void requireRatio(const char* name, double r)
-{
-	if (r > 0.0 && r <= 2.0) return;
-	std::ostringstream m;
-	m.precision(10);
-	m << name << " = " << r << " is out of range: must be in (0, 2]";
-	throw InputError(m.str());
-}
 
 // the generator's frame: its 12 images of a base mode (axis permutations and reflections) are
 // turned against the wind frame by this fixed rotation, so that no two images share the
@@ -36,8 +25,8 @@ fluid::InflowTurbulenceDef generatorDef(const TurbulentWindDef& d)
 	requirePositive("mean.u_ref", d.mean.u_ref, "m/s");
 	requireClosed("intensity", d.intensity, 0.0, 1.0);
 	requirePositive("length_scale", d.length_scale, "m");
-	requireRatio("vertical_ratio", d.vertical_ratio);
-	requireRatio("lateral_ratio", d.lateral_ratio);
+	requireOpen("vertical_ratio", d.vertical_ratio, 0.0, 2.0);
+	requireOpen("lateral_ratio", d.lateral_ratio, 0.0, 2.0);
 	requireClosed("min_wavelength", d.min_wavelength, 0.0, HUGE_VAL, "m");
 	requireClosed("base_modes", d.base_modes, 1, 4096);
 	fluid::InflowTurbulenceDef g;

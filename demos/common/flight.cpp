@@ -202,6 +202,7 @@ void validateFlightConfig(const FlightConfig& c)
 {
 	checkFlightOptionRanges(c);
 	requireCfdOptionsUnused(c);
+	makeFlightWind(c);
 	if (c.shape != "plate" && c.model != "cfd" && c.model != "none")
 		throw InputError("--shape = '" + c.shape + "' is out of range for --model " + c.model +
 		                 ": the quasi-steady models fly plates only (use --model cfd for boxes and spheres)");

@@ -16,6 +16,7 @@
 
 #include <atomic>
 #include <functional>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -28,6 +29,7 @@
 #include "windborne/dimensionless.h"
 #include "windborne/body_shape.h"
 #include "windborne/plate.h"
+#include "windborne/wind_field.h"
 
 namespace wb {
 
@@ -51,6 +53,18 @@ struct CfdFlightConfig {
 	std::string restart;               // a checkpoint to continue from ("" none)
 };
 
+// The atmospheric wind of a flight (defaults: the uniform wind of --wind, no turbulence).
+struct WindFlightConfig {
+	std::string profile = "uniform";   // uniform, log or power: mean U(y) with U(reference_height) = --wind
+	std::string terrain = "II";        // EN 1991-1-4 category 0, I, II, III, IV: z0 (log) or exponent (power)
+	double reference_height = 10.0;    // height of --wind [m], > z0 for the log law
+	double intensity = 0.0;            // turbulence intensity I_u = sigma_u / U [-], [0, 1); 0: no turbulence
+	double length_scale = 50.0;        // longitudinal integral length scale L_u^x [m]
+	double vertical_ratio = 1.0;       // sigma_v / sigma_u (Y), (0, 2)
+	double lateral_ratio = 1.0;        // sigma_w / sigma_u (Z), (0, 2)
+	long seed = 1;                     // seed of the turbulence
+};
+
 // Inputs of one flight. Defaults: the seed's reference case (qs-models.md section 1), released
 // at rest. Each field is set by the wb_flight option of the same name (flight_options.h).
 struct FlightConfig {
@@ -71,8 +85,13 @@ struct FlightConfig {
 	double dt = 1e-3;                  // step = Bullet substep [s]
 	double duration = 10.0;            // longest flight [s]
 	long every = 1;                    // keep every N-th step as a trajectory row (the last state always)
+	WindFlightConfig atmosphere;       // mean profile and turbulence of the wind
 	CfdFlightConfig cfd;               // --model cfd only
 };
+
+// The flight's wind field: UniformWind, or the profile of c.atmosphere, with its turbulence
+// (wb::cfd::TurbulentWind) when the intensity is > 0. Throws InputError naming the option.
+std::unique_ptr<WindField> makeFlightWind(const FlightConfig& c);
 
 // The body shape of a configuration (--shape and the size options).
 BodyShape flightShape(const FlightConfig& c);

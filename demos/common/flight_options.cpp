@@ -94,6 +94,31 @@ void airOptions(OptionVisitor& v, FlightConfig& c)
 	         c.gravity, Range::nonNegative());
 }
 
+void atmosphereOptions(OptionVisitor& v, FlightConfig& c)
+{
+	// the inputs block of a flight in the uniform, steady wind leaves these out
+	WindFlightConfig& a = c.atmosphere;
+	if (!v.everyOption() && a.profile == "uniform" && a.intensity == 0) return;
+	v.group("Atmospheric wind", "a boundary-layer profile and turbulence (docs/models/wind-fields.md); --wind is the mean "
+	                            "speed at --wind-height");
+	v.choice({"wind-profile", "wind_profile", "P", "", "mean wind profile", "log: roughness z0 of --terrain; power: its "
+	          "fitted exponent"}, a.profile, {"uniform", "log", "power"});
+	v.choice({"terrain", "terrain", "C", "", "EN 1991-1-4 terrain category", "0 sea, I lakes, II open country, III "
+	          "suburbs, IV cities"}, a.terrain, {"0", "I", "II", "III", "IV"});
+	v.number({"wind-height", "wind_height", "Y", "m", "reference height of --wind"}, a.reference_height,
+	         Range::positive());
+	v.number({"turbulence-intensity", "turbulence_intensity", "I", "", "turbulence intensity sigma_u / U",
+	          "0: none; a frozen von Karman field convected at --wind"}, a.intensity, Range::halfOpen(0, 1));
+	v.number({"turbulence-length", "turbulence_length", "L", "m", "longitudinal integral length scale"},
+	         a.length_scale, Range::positive());
+	v.number({"turbulence-vertical-ratio", "turbulence_vertical_ratio", "R", "", "sigma_v / sigma_u (Y)",
+	          "0.55 near the ground (ESDU 85020)"}, a.vertical_ratio, Range::open(0, 2));
+	v.number({"turbulence-lateral-ratio", "turbulence_lateral_ratio", "R", "", "sigma_w / sigma_u (Z)",
+	          "0.78 near the ground (ESDU 85020)"}, a.lateral_ratio, Range::open(0, 2));
+	v.integer({"turbulence-seed", "turbulence_seed", "N", "", "seed of the turbulence"}, a.seed, 0,
+	          4611686018427387903L);
+}
+
 void stepOptions(OptionVisitor& v, FlightConfig& c)
 {
 	v.group("Time stepping", "one step is one Bullet substep");
@@ -110,7 +135,7 @@ void stepOptions(OptionVisitor& v, FlightConfig& c)
 const std::vector<FlightOptionGroup>& flightOptionGroups()
 {
 	static const std::vector<FlightOptionGroup> groups = {modelOptions, plateOptions, releaseOptions, airOptions,
-	                                                      stepOptions, cfdOptions};
+	                                                      atmosphereOptions, stepOptions, cfdOptions};
 	return groups;
 }
 

@@ -245,7 +245,8 @@ FlightResult runFlight(const FlightConfig& c, const FlightRunControl& control)
 		world.addConstraint(hinge.get());
 	}
 
-	UniformWind wind(btVector3(c.wind, 0, 0));
+	const std::unique_ptr<WindField> windField = makeFlightWind(c);
+	const WindField& wind = *windField;
 	AeroPluginDef pd;
 	pd.air_density = c.air_density;
 	pd.wind = &wind;

@@ -34,8 +34,8 @@ struct TurbulentWindDef {
 	WindProfileDef mean;            // mean profile; u_ref > 0 (default: log law, category II, 20 m/s at 10 m)
 	double intensity = 0.1;         // I_u = sigma_u / U_ref [-], in [0, 1]
 	double length_scale = 50.0;     // longitudinal integral length scale L_u^x [m], > 0
-	double vertical_ratio = 1.0;    // sigma_v / sigma_u (world Y) [-], in (0, 2]; 0.55 near the ground (ESDU 85020)
-	double lateral_ratio = 1.0;     // sigma_lateral / sigma_u (Z for a mean along X) [-], in (0, 2]; 0.78 (ESDU 85020)
+	double vertical_ratio = 1.0;    // sigma_v / sigma_u (world Y) [-], in (0, 2); 0.55 near the ground (ESDU 85020)
+	double lateral_ratio = 1.0;     // sigma_lateral / sigma_u (Z for a mean along X) [-], in (0, 2); 0.78 (ESDU 85020)
 	double min_wavelength = 0.0;    // smallest wavelength represented [m], >= 0; 0: untruncated
 	int base_modes = 128;           // random base modes (each used 12 times), in [1, 4096]
 	std::uint64_t seed = 1;         // seed of the generator's local random numbers
