@@ -60,7 +60,10 @@ TEST(FlightOptions, TableBindsEveryOptionToItsOwnField)
 	const std::vector<std::string> expected = {
 	    "model",      "coefficients",  "shape",         "length",      "width",      "thickness", "mass",
 	    "alpha0",     "yaw",           "height",        "v0",          "omega0",     "hinge",     "wind",
-	    "air-density", "gravity",      "dt",            "duration",    "every",      "cfd-dim",   "cells-per-length",
+	    "air-density", "gravity",
+	    "wind-profile", "terrain", "wind-height", "turbulence-intensity", "turbulence-length",
+	    "turbulence-vertical-ratio", "turbulence-lateral-ratio", "turbulence-seed",
+	    "dt",            "duration",    "every",      "cfd-dim",   "cells-per-length",
 	    "box",        "anchor",        "wall",          "viscosity",   "coupling",   "hold",      "threads",
 	    "fft",        "out-dir",       "vtk-every",     "snapshot-every", "checkpoint-every", "restart"};
 	EXPECT_EQ(p.names, expected);
@@ -72,7 +75,7 @@ TEST(FlightOptions, TableBindsEveryOptionToItsOwnField)
 	std::set<std::string> unique;
 	for (std::size_t i : recorded) unique.insert(p.keys[i]);
 	EXPECT_EQ(unique.size(), recorded.size()) << "keys are unique";
-	EXPECT_EQ(recorded.size(), 27u);
+	EXPECT_EQ(recorded.size(), 35u);
 	// written back from the perturbed configuration (as a cfd flight, so that its group is
 	// recorded too), each key holds its own option's value: no two options share a field
 	c.model = "cfd";
@@ -90,8 +93,11 @@ TEST(FlightOptions, TableBindsEveryOptionToItsOwnField)
 	EXPECT_EQ(c.w0_WP, btVector3(113, 114, 115));
 	EXPECT_TRUE(c.hinge);
 	EXPECT_EQ(c.gravity, 100.0 + 18);
-	EXPECT_EQ(c.every, 100 + 21);
-	EXPECT_EQ(c.cfd.dim, 100 + 22);
+	EXPECT_EQ(c.atmosphere.profile, "c19");
+	EXPECT_EQ(c.atmosphere.intensity, 100.0 + 22);
+	EXPECT_EQ(c.atmosphere.seed, 100 + 26);
+	EXPECT_EQ(c.every, 100 + 29);
+	EXPECT_EQ(c.cfd.dim, 100 + 30);
 }
 
 // a flight with a quasi-steady model records no cfd option
