@@ -3,6 +3,7 @@
 # never pull in FFTW; this target brings fluid/ in.
 add_library(windborne_cfd
   src/body_box.cpp
+  src/building_wake.cpp
   src/cfd_model.cpp
   src/fluid_wind_field.cpp
   src/options.cpp
