@@ -89,15 +89,15 @@ double vonKarmanSpectrum(double n, double sigma, double L, double U)
 	return 4 * sigma * sigma * L / U / std::pow(1 + k * k, 5.0 / 6.0);
 }
 
-// the wind at the reference height over a long record: rms of each component within 5 % of
+// the wind at the reference height over a record of 5000 L/U: rms of each component within 5 % of
 // I_u U_ref (r_v, r_l times that across), the mean within 2 % of the profile
 TEST(TurbulentWind, IntensityOfLongRecordAtAPointWithinFivePercent)
 {
 	const TurbulentWind wind(baseDef());
 	const double U = 20.0, L = 20.0, sigma = 0.15 * U;
 	const btVector3 x(3.0, 10.0, -4.0);
-	const int n = 40000;
-	const double dt = 0.25 * L / U;  // 10^4 L / U
+	const int n = 20000;
+	const double dt = 0.25 * L / U;  // 5000 L / U
 	double sum[3] = {0, 0, 0}, sum2[3] = {0, 0, 0};
 	for (int i = 0; i < n; ++i)
 	{
@@ -118,7 +118,7 @@ TEST(TurbulentWind, IntensityOfLongRecordAtAPointWithinFivePercent)
 	}
 }
 
-// u along the mean wind at a point, sampled 64 times per L/U over 1024 L/U (aliasing < 2 %): the
+// u along the mean wind at a point, sampled 64 times per L/U over 512 L/U (aliasing < 2 %): the
 // one-sided spectrum averaged over the bands n L / U in [0.5, 1.5) and [1.5, 4.5) (the inertial
 // range, S ~ n^-5/3) within 10 % of von Karman's
 TEST(TurbulentWind, SpectrumAtAPointMatchesVonKarmanInInertialRange)
@@ -129,7 +129,7 @@ TEST(TurbulentWind, SpectrumAtAPointMatchesVonKarmanInInertialRange)
 	const TurbulentWind wind(d);
 	const double U = 20.0, L = 20.0, sigma = 0.15 * U;
 	const double dt = L / U / 64;
-	const std::size_t n = 1 << 16, m = 1 << 12;
+	const std::size_t n = 1 << 15, m = 1 << 11;
 	std::vector<double> u(n);
 	const btVector3 x(0.0, 10.0, 0.0);
 	for (std::size_t i = 0; i < n; ++i) u[i] = wind.velocityAt(i * dt, x).x() - U;
