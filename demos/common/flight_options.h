@@ -27,7 +27,8 @@ namespace wb {
 // One group of flight options: visits them on `v`, bound to the fields of `c`.
 using FlightOptionGroup = void (*)(OptionVisitor& v, FlightConfig& c);
 
-// The groups in --help order: force model, plate, release, air and gravity, time stepping.
+// The groups in --help order: force model, plate, release, air and gravity, atmospheric wind
+// (profile and turbulence), time stepping, coupled CFD.
 const std::vector<FlightOptionGroup>& flightOptionGroups();
 
 // Visits every flight option, group by group.
