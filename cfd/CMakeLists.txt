@@ -3,9 +3,11 @@
 # never pull in FFTW; this target brings fluid/ in.
 add_library(windborne_cfd
   src/body_box.cpp
+  src/building_wake.cpp
   src/cfd_model.cpp
   src/fluid_wind_field.cpp
   src/options.cpp
+  src/turbulent_wind.cpp
 )
 add_library(windborne::cfd ALIAS windborne_cfd)
 target_include_directories(windborne_cfd PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
