@@ -18,6 +18,19 @@ if(WB_BUILD_DEMOS)
   find_package(tomlplusplus 3 REQUIRED CONFIG)  # configuration files (demos/common/config_file.cpp)
 endif()
 
+# wb_view, the 3D viewer (optional): GLFW for its window, GL and EGL (glvnd + Mesa) for the window's
+# context and the offscreen one of --headless. Without them the other tools build as before.
+set(WB_VIEWER OFF)
+if(WB_BUILD_DEMOS)
+  find_package(glfw3 3.3 QUIET CONFIG)
+  find_package(OpenGL QUIET COMPONENTS OpenGL EGL)
+  if(glfw3_FOUND AND TARGET OpenGL::OpenGL AND TARGET OpenGL::EGL)
+    set(WB_VIEWER ON)
+  else()
+    message(STATUS "windborne: wb_view not built (needs libglfw3-dev, libgl-dev, libegl-dev, libopengl-dev)")
+  endif()
+endif()
+
 # FFTW3 (double + OpenMP) for the fluid solver's exact Poisson solve.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET GLOBAL fftw3>=3.3)
 find_library(FFTW3_OMP_LIBRARY NAMES fftw3_omp REQUIRED)

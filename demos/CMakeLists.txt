@@ -1,5 +1,6 @@
 # Shared demo support (CLI parsing, JSON, atomic file output, PNG canvas and plots, scenes).
 file(GLOB WB_DEMO_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
+list(FILTER WB_DEMO_COMMON EXCLUDE REGEX "/view_[^/]*\\.cpp$")  # the viewer's, below
 add_library(windborne_demo_common ${WB_DEMO_COMMON})
 target_include_directories(windborne_demo_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
 target_link_libraries(windborne_demo_common PUBLIC windborne::cfd ZLIB::ZLIB CLI11::CLI11)
@@ -22,6 +23,9 @@ target_include_directories(windborne_demo_common PRIVATE ${CMAKE_CURRENT_BINARY_
 
 # One executable per demos/wb_*.cpp.
 file(GLOB WB_DEMO_MAINS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wb_*.cpp)
+if(NOT WB_VIEWER)
+  list(FILTER WB_DEMO_MAINS EXCLUDE REGEX "/wb_view\\.cpp$")
+endif()
 foreach(src ${WB_DEMO_MAINS})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -35,4 +39,13 @@ file(GLOB WB_FLUID_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fluid_cas
 if(TARGET wb_fluid)
   target_sources(wb_fluid PRIVATE ${WB_FLUID_CASES})
   target_include_directories(wb_fluid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fluid_cases)
+endif()
+
+# wb_view: the 3D viewer (demos/common/view_*.cpp: replay, renderer, GLFW window, EGL offscreen
+# context, animated PNG), built when GLFW, GL and EGL are found (cmake/WindborneDeps.cmake).
+if(WB_VIEWER)
+  file(GLOB WB_VIEW_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/view_*.cpp)
+  add_library(windborne_view ${WB_VIEW_SOURCES})
+  target_link_libraries(windborne_view PUBLIC windborne_demo_common PRIVATE glfw OpenGL::OpenGL OpenGL::EGL ZLIB::ZLIB)
+  target_link_libraries(wb_view PRIVATE windborne_view)
 endif()

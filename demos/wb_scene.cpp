@@ -418,12 +418,9 @@ int run(int argc, char** argv)
 	// everything is computed before any file appears; each file is atomic
 	std::vector<std::pair<std::string, std::string>> files;
 	for (int i = 0; i < scene.plateCount(); ++i)
-	{
-		char name[64];
-		std::snprintf(name, sizeof name, "/scene_plate_%02d.csv", i);
-		files.emplace_back(out + name, sceneTrajectoryCsv(scene.trajectory(i)));
-	}
+		files.emplace_back(out + "/" + scenePlateFileName(i), sceneTrajectoryCsv(scene.trajectory(i)));
 	files.emplace_back(out + "/scene_impacts.csv", impactTableCsv(scene));
+	files.emplace_back(out + "/scene.json", sceneDescriptionJson(scene));
 	char title[200];
 	std::snprintf(title, sizeof title, "wb_scene: %d plates, model %s, power-law wind %g m/s at 10 m (a = 0.14), t = %g s",
 	              scene.plateCount(), model.c_str(), wind, scene.time());

@@ -8,7 +8,8 @@ WB_JOBS="${WB_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 # Debian 12 packages the build needs (third_party_notes/ says why each one is here).
 WB_PACKAGES=(build-essential cmake pkg-config libbullet-dev libeigen3-dev
              libgtest-dev libgmock-dev libbenchmark-dev libfftw3-dev zlib1g-dev libcli11-dev
-             libtomlplusplus-dev)
+             libtomlplusplus-dev
+             libglfw3-dev libgl-dev libegl-dev libopengl-dev libegl-mesa0)  # wb_view (3D viewer)
 
 wb_install_deps() {
   local missing=()

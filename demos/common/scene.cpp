@@ -1,8 +1,10 @@
 #include "scene.h"
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
+#include "json.h"
 #include "windborne/errors.h"
 
 namespace wb {
@@ -267,6 +269,44 @@ std::string impactTableCsv(const Scene& scene)
 		  << r.kinetic_energy << ',' << r.momentum << ',' << hitKindName(scene.hitKind(i)) << '\n';
 	}
 	return s.str();
+}
+
+std::string scenePlateFileName(int i)
+{
+	char name[64];
+	std::snprintf(name, sizeof name, "scene_plate_%02d.csv", i);
+	return name;
+}
+
+std::string sceneDescriptionJson(const Scene& scene)
+{
+	auto vec = [](const btVector3& v) {
+		Json a = Json::array();
+		for (int k = 0; k < 3; ++k) a.push(Json(double(v[k])));
+		return a;
+	};
+	Json buildings = Json::array(), plates = Json::array();
+	for (const BuildingDef& b : scene.def().buildings)
+	{
+		Json j = Json::object();
+		j.set("center", vec(b.center_W));
+		j.set("size", vec(b.size));
+		buildings.push(j);
+	}
+	for (int i = 0; i < scene.plateCount(); ++i)
+	{
+		const PlateGeometry& g = scene.plate(i).geometry();
+		Json j = Json::object();
+		j.set("trajectory", scenePlateFileName(i));
+		j.set("length", g.length);
+		j.set("width", g.width);
+		j.set("thickness", g.thickness);
+		plates.push(j);
+	}
+	Json d = Json::object();
+	d.set("buildings", buildings);
+	d.set("plates", plates);
+	return d.dump(2) + "\n";
 }
 
 SceneDef makeBenchmarkScene(int n, double spacing, double wind, double dt)

@@ -148,6 +148,12 @@ std::string sceneTrajectoryCsv(const std::vector<TrajectoryRow>& rows);
 // The impact table: plate,t,x,y,z,speed,kinetic_energy,momentum,hit (hit = ground|building|plate);
 // one line per plate that hit something, in plate order.
 std::string impactTableCsv(const Scene& scene);
+// The scene's geometry as JSON, for viewers of the output folder: {"buildings": [{"center": [x,y,z],
+// "size": [sx,sy,sz]}, ...], "plates": [{"trajectory": "scene_plate_00.csv", "length": L, "width": W,
+// "thickness": T}, ...]} in metres (plate body axes: length along x, thickness y, width z).
+std::string sceneDescriptionJson(const Scene& scene);
+// The name of plate i's trajectory CSV in a scene output folder ("scene_plate_07.csv").
+std::string scenePlateFileName(int i);
 
 // The benchmark scene: n plates (1.0 x 1.0 x 0.0254 m, 3 kg) on a cubic lattice with `spacing`
 // [m] between centroids (far enough apart never to touch during the benchmark), starting at
