@@ -23,6 +23,7 @@ endif()
 
 # tests/demos: the command-line tools, run as a user would (paths passed in by CMake).
 file(GLOB WB_DEMO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demos/*.cpp)
+list(FILTER WB_DEMO_TESTS EXCLUDE REGEX "/view_[^/]*\\.cpp$")  # view_tests, below
 if(WB_DEMO_TESTS AND WB_BUILD_DEMOS)
   add_executable(demo_tests ${WB_DEMO_TESTS})
   target_link_libraries(demo_tests PRIVATE windborne_demo_common GTest::gtest GTest::gtest_main)
@@ -35,4 +36,15 @@ if(WB_DEMO_TESTS AND WB_BUILD_DEMOS)
     endif()
   endforeach()
   gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
+endif()
+
+# tests/demos/view_*: wb_view's renderer (offscreen EGL), replay, animated PNG and command line,
+# built with the viewer (demos/CMakeLists.txt).
+if(TARGET windborne_view)
+  file(GLOB WB_VIEW_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demos/view_*.cpp)
+  add_executable(view_tests ${WB_VIEW_TESTS})
+  target_link_libraries(view_tests PRIVATE windborne_view ZLIB::ZLIB GTest::gtest GTest::gtest_main)
+  target_compile_definitions(view_tests PRIVATE WB_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  add_dependencies(view_tests wb_view wb_scene wb_flight)
+  gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
 endif()

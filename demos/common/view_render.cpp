@@ -125,8 +125,9 @@ OrbitCamera fitOrbitCamera(const Replay& replay, double aspect, double yaw_deg, 
 	const double size = (hi - lo).length();
 	c.distance = size / std::tan(0.5 * c.fov_y_deg * kDeg);
 	// fixed-point passes: centre the projected box of the content, then scale the distance so the
-	// box fills 90 % of the image (a 1000 px high probe image of the given aspect)
+	// box fills 90 % of the image above the time bar (a 1000 px high probe image of the given aspect)
 	const int H = 1000, W = std::max(1, int(std::lround(H * aspect)));
+	const double above = timeBar(W, H).y0 - 4;  // the rows above the time bar
 	for (int pass = 0; pass < 30; ++pass)
 	{
 		const ViewMatrices m = viewMatrices(c, W, H, size);
@@ -144,8 +145,8 @@ OrbitCamera fitOrbitCamera(const Replay& replay, double aspect, double yaw_deg, 
 		const btVector3 f = (c.target - c.eye()).normalized();
 		const btVector3 s = f.cross(btVector3(0, 1, 0)).normalized(), u = s.cross(f);
 		const double pxPerM = 0.5 * H / std::tan(0.5 * c.fov_y_deg * kDeg) / c.distance;
-		c.target += (s * (0.5 * (x0 + x1) - 0.5 * W) - u * (0.5 * (y0 + y1) - 0.5 * H)) / pxPerM;
-		const double scale = std::max((x1 - x0) / (0.9 * W), (y1 - y0) / (0.9 * H));
+		c.target += (s * (0.5 * (x0 + x1) - 0.5 * W) - u * (0.5 * (y0 + y1) - 0.5 * above)) / pxPerM;
+		const double scale = std::max((x1 - x0) / (0.9 * W), (y1 - y0) / (0.9 * above));
 		c.distance *= std::max(0.5, std::min(2.0, std::sqrt(scale)));
 	}
 	return c;
