@@ -21,6 +21,7 @@
 #include "flight.h"
 #include "flight_options.h"
 #include "json.h"
+#include "paraview_output.h"
 #include "plot.h"
 #include "provenance.h"
 #include "trajectory_csv.h"
@@ -178,6 +179,14 @@ int run(int argc, char** argv)
 	options.text({"summary", "", "FILE", "", "summary JSON", "groups, impact, flight mode, inputs, version, command line"},
 	             sumPath);
 	options.text({"plot", "", "FILE", "", "plot PNG"}, plotPath);
+	std::string pvdDir;
+	double pvdEvery = 0.05;
+	options.text({"pvd", "", "DIR", "", "ParaView folder (created; its parent must exist)",
+	              "bodies.pvd + bodies_NNNNNN.vtp (the plate's box with velocity, spin, load) and trajectories.vtp; "
+	              "\"\": none"},
+	             pvdDir);
+	options.number({"pvd-every", "", "S", "s", "simulated time between the --pvd body files", "0: every trajectory row"},
+	               pvdEvery, Range::nonNegative());
 	app.footer(stepBoundHelp());
 	if (!parseToolCommandLine(app, argc, argv, std::cout)) return 0;
 	validateFlightConfig(c);
@@ -241,6 +250,19 @@ int run(int argc, char** argv)
 		std::remove(sumPath.c_str());
 		throw;
 	}
+	long pvdFiles = 0;
+	if (!pvdDir.empty())
+	{
+		std::vector<FlightRow> rows = r.hold_rows;
+		rows.insert(rows.end(), r.rows.begin(), r.rows.end());
+		try {
+			pvdFiles = writeParaViewFlights(pvdDir, {RecordedBody{c.geometry, &rows, c.shape == "sphere"}}, pvdEvery);
+		} catch (...) {
+			for (const std::string* p : {&outPath, &sumPath, &plotPath}) std::remove(p->c_str());
+			throw;
+		}
+	}
+	if (pvdFiles > 0) std::cout << "wb_flight: " << pvdFiles << " body files and trajectories.vtp in " << pvdDir << "\n";
 	std::cout << "wb_flight: " << (r.landed ? "landed" : "still flying") << " at t = " << r.flight_time << " s, x = "
 	          << (r.landed ? r.impact.x_WP.x() : r.all.back().x_WP.x()) << " m, mode " << r.flight_mode << "; wrote "
 	          << outPath << ", " << sumPath << ", " << plotPath << "\n";

@@ -386,6 +386,7 @@ int run(int argc, char** argv)
 	cli.option("duration", "S", "simulated time [s], (0, 600] (default 8)");
 	cli.option("dt", "DT", "Bullet step [s], (0, 0.005] (default 0.001)");
 	cli.option("out", "DIR", "existing output directory (default .)");
+	cli.option("pvd", "DIR", "also a ParaView series of the plates in DIR (created): bodies.pvd, trajectories.vtp");
 	if (!cli.parse(argc, argv))
 	{
 		std::cout << cli.usage();
@@ -399,6 +400,7 @@ int run(int argc, char** argv)
 	// bound is stated as 5 ms and the plugin's guard stops a run that breaks it
 	const double dt = cli.number("dt", 1e-3, Range{0, 0.005, false, true}, "s");
 	const std::string out = cli.text("out", ".");
+	const std::string pvd = cli.text("pvd", "");
 	if (!isDirectory(out)) throw InputError("--out = '" + out + "' is not an existing directory");
 
 	SceneDef def;
@@ -426,6 +428,7 @@ int run(int argc, char** argv)
 	              scene.plateCount(), model.c_str(), wind, scene.time());
 	files.emplace_back(out + "/scene.png", picture(scene, title).encodePng());
 	for (const auto& f : files) writeFileAtomically(f.first, f.second);
+	if (!pvd.empty()) writeSceneParaView(scene, pvd, 0.05);
 
 	int hits[4] = {0, 0, 0, 0};
 	for (int i = 0; i < scene.plateCount(); ++i) ++hits[int(scene.hitKind(i))];

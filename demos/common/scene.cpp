@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "json.h"
+#include "paraview_output.h"
 #include "windborne/errors.h"
 
 namespace wb {
@@ -307,6 +308,30 @@ std::string sceneDescriptionJson(const Scene& scene)
 	d.set("buildings", buildings);
 	d.set("plates", plates);
 	return d.dump(2) + "\n";
+}
+
+long writeSceneParaView(const Scene& scene, const std::string& dir, double every)
+{
+	std::vector<std::vector<FlightRow>> rows(std::size_t(scene.plateCount()));
+	std::vector<RecordedBody> bodies;
+	for (int i = 0; i < scene.plateCount(); ++i)
+	{
+		for (const TrajectoryRow& t : scene.trajectory(i))
+		{
+			FlightRow r;
+			r.t = t.t;
+			r.x_WP = t.x_WP;
+			r.q_WP = t.q_WP;
+			r.v_WP = t.v_WP;
+			r.w_WP = t.w_WP;
+			r.F_W = t.F_W;
+			r.M_W = t.M_W;
+			r.step = t.step;
+			rows[std::size_t(i)].push_back(r);
+		}
+		bodies.push_back(RecordedBody{scene.plate(i).geometry(), &rows[std::size_t(i)]});
+	}
+	return writeParaViewFlights(dir, bodies, every);
 }
 
 SceneDef makeBenchmarkScene(int n, double spacing, double wind, double dt)

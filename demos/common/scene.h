@@ -154,6 +154,10 @@ std::string impactTableCsv(const Scene& scene);
 std::string sceneDescriptionJson(const Scene& scene);
 // The name of plate i's trajectory CSV in a scene output folder ("scene_plate_07.csv").
 std::string scenePlateFileName(int i);
+// The plates' flights for ParaView in `dir` (paraview_output.h: bodies.pvd, bodies_NNNNNN.vtp every
+// `every` seconds, trajectories.vtp), the same rows as the trajectory CSVs. Returns the number of
+// body files; throws wb::InputError naming --pvd.
+long writeSceneParaView(const Scene& scene, const std::string& dir, double every);
 
 // The benchmark scene: n plates (1.0 x 1.0 x 0.0254 m, 3 kg) on a cubic lattice with `spacing`
 // [m] between centroids (far enough apart never to touch during the benchmark), starting at
