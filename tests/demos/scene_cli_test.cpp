@@ -51,7 +51,15 @@ TEST(WbSceneCli, ShortRunWritesConsistentFiles)
 	std::set<std::string> names;
 	for (const std::string& n : dir.entries()) names.insert(n);
 	EXPECT_EQ(names, (std::set<std::string>{"scene_plate_00.csv", "scene_plate_01.csv", "scene_plate_02.csv",
-	                                         "scene_impacts.csv", "scene.png"}));
+	                                         "scene_impacts.csv", "scene.png", "scene.json"}));
+	// scene.json: the town's three buildings and each plate's file and size
+	const wb::Json desc = wb::parseJson(readText(dir.file("scene.json")));
+	ASSERT_EQ(desc["buildings"].size(), 3u);
+	EXPECT_EQ(desc["buildings"][0]["size"][1].asNumber(), 8.0);
+	ASSERT_EQ(desc["plates"].size(), 3u);
+	EXPECT_EQ(desc["plates"][2]["trajectory"].asString(), "scene_plate_02.csv");
+	EXPECT_EQ(desc["plates"][2]["length"].asNumber(), 1.0);
+	EXPECT_EQ(desc["plates"][2]["thickness"].asNumber(), 0.0254);
 	for (int i = 0; i < 3; ++i)
 	{
 		const Csv csv = readCsv(dir.file("scene_plate_0" + std::to_string(i) + ".csv"));
