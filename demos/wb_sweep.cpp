@@ -78,7 +78,7 @@ Canvas fig5(const std::vector<SweepFlight>& fs)
 	Canvas cv(W, H);
 	const std::vector<Rgb> pal = palette(static_cast<int>(fs.size()));
 	char head[200];
-	std::snprintf(head, sizeof head, "wb_sweep: %zu flights, model %s, K = %.2f, alpha0 = -85..90 deg; line colour: alpha0 from -85 (blue) to 90 (red)",
+	std::snprintf(head, sizeof head, "wb_sweep: %zu flights, model %s, K = %.2f, alpha0 = -85..90 deg; line colour: alpha0 (bar at the right)",
 	              fs.size(), fs[0].config.model.c_str(), fs[0].K());
 	cv.text(12, 10, head, {0, 0, 0}, 2);
 	Fig5Plot fig;
@@ -86,6 +86,11 @@ Canvas fig5(const std::vector<SweepFlight>& fs)
 		const std::string label =
 		    i == 0 || i + 1 == fs.size() ? "flight, alpha0 = " + formatNumber(fs[i].config.alpha0_deg) + " deg" : "";
 		fig.addFlight(fs[i], pal[i], label, label);
+	}
+	if (fs.size() > 1) {
+		std::vector<double> alpha0;
+		for (const SweepFlight& f : fs) alpha0.push_back(f.config.alpha0_deg);
+		fig.setColourBar("alpha0 [deg]", alpha0, pal);
 	}
 	fig.draw(cv, 0, top, W, H - top);
 	return cv;

@@ -1,6 +1,9 @@
 #include "fig5_plot.h"
 
 #include <algorithm>
+#include <cmath>
+
+#include "windborne/errors.h"
 
 namespace wb {
 
@@ -113,10 +116,54 @@ Plot Fig5Plot::panelB() const
 	return p;
 }
 
+void Fig5Plot::setColourBar(const std::string& title, std::vector<double> values, std::vector<Rgb> colours)
+{
+	if (values.size() < 2 || values.size() != colours.size())
+		throw InputError("colour bar: " + std::to_string(values.size()) + " values for " + std::to_string(colours.size()) +
+		                 " colours: must be the same count, at least 2");
+	if (!std::is_sorted(values.begin(), values.end()) || !(values.back() > values.front()))
+		throw InputError("colour bar: the values must be ascending");
+	m_barTitle = title;
+	m_barValues = std::move(values);
+	m_barColours = std::move(colours);
+}
+
+void Fig5Plot::drawColourBar(Canvas& cv, int x, int y, int h) const
+{
+	// one band per colour, the lowest value at the bottom, each band centred on its value
+	const Rgb ink{0, 0, 0};
+	const int top = y + 50, bottom = y + h - 60, bx = x + 10, bw = 22;
+	const double lo = m_barValues.front(), hi = m_barValues.back();
+	auto rowOf = [&](double v) { return bottom - (v - lo) / (hi - lo) * (bottom - top); };
+	cv.text(x + 4, y + 28, m_barTitle, ink);
+	for (std::size_t i = 0; i < m_barValues.size(); ++i)
+	{
+		const double a = i == 0 ? m_barValues[0] : 0.5 * (m_barValues[i - 1] + m_barValues[i]);
+		const double b = i + 1 == m_barValues.size() ? m_barValues[i] : 0.5 * (m_barValues[i] + m_barValues[i + 1]);
+		cv.fillRect(bx, int(std::lround(rowOf(b))), bx + bw, int(std::lround(rowOf(a))), m_barColours[i]);
+	}
+	cv.line(bx, top, bx + bw, top, ink);
+	cv.line(bx, bottom, bx + bw, bottom, ink);
+	cv.line(bx, top, bx, bottom, ink);
+	cv.line(bx + bw, top, bx + bw, bottom, ink);
+	const std::vector<double> ticks = niceTicks(lo, hi, 7);
+	const double step = ticks.size() > 1 ? ticks[1] - ticks[0] : hi - lo;
+	for (double t : ticks)
+	{
+		if (t < lo - 1e-9 || t > hi + 1e-9) continue;
+		const int r = int(std::lround(rowOf(t)));
+		cv.line(bx + bw, r, bx + bw + 5, r, ink);
+		cv.text(bx + bw + 8, r - 4, tickLabel(t, step), ink);
+	}
+}
+
 void Fig5Plot::draw(Canvas& cv, int x, int y, int w, int h) const
 {
-	drawPlot(cv, x, y, w / 2, h, panelA());
-	drawPlot(cv, x + w / 2, y, w - w / 2, h, panelB());
+	const int barW = m_barValues.empty() ? 0 : 110;
+	const int pw = w - barW;
+	drawPlot(cv, x, y, pw / 2, h, panelA());
+	drawPlot(cv, x + pw / 2, y, pw - pw / 2, h, panelB());
+	if (barW) drawColourBar(cv, x + pw, y, h);
 }
 
 }  // namespace wb

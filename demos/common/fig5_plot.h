@@ -24,7 +24,11 @@ public:
 	// The panels as drawn: the flights, the fits under them (bands) and on top (lines).
 	Plot panelA() const;
 	Plot panelB() const;
-	// Both panels side by side in the rectangle (x, y, w, h) [px].
+	// A colour bar right of the panels: colours[i] stands for values[i] (values ascending, the same
+	// count, at least two), with a title such as "alpha0 [deg]" and numbered ticks.
+	void setColourBar(const std::string& title, std::vector<double> values, std::vector<Rgb> colours);
+	// Both panels side by side in the rectangle (x, y, w, h) [px], and the colour bar at its right
+	// edge when one is set.
 	void draw(Canvas& cv, int x, int y, int w, int h) const;
 
 	// the panels' titles, axis labels and legend corners may be changed before drawing
@@ -33,6 +37,10 @@ public:
 private:
 	double m_ktMax = 0, m_kxMax = 0, m_uMax = 1.1;
 	std::vector<PlotSeries> m_notesB;
+	std::string m_barTitle;
+	std::vector<double> m_barValues;
+	std::vector<Rgb> m_barColours;
+	void drawColourBar(Canvas& cv, int x, int y, int h) const;  // in a 110 px wide column
 };
 
 }  // namespace wb
