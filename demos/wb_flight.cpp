@@ -39,15 +39,19 @@ Canvas flightPlot(const FlightConfig& c, const FlightResult& r)
 	Canvas cv(W, H);
 	// the flight up to the impact (the final row after the contact step is left out)
 	const bool scaled = gravityScaled(c);
-	std::vector<double> t, x, y, ws, u, v, kt, kx;
+	std::vector<double> t, x, y, z, ws, u, v, w, kt, kx;
+	bool crosswind = false;  // a 3D flight that leaves the plane z = 0
 	for (const FlightRow& row : r.all) {
 		if (r.landed && row.t > r.flight_time) break;
 		t.push_back(row.t);
 		x.push_back(row.x_WP.x());
 		y.push_back(row.x_WP.y());
+		z.push_back(row.x_WP.z());
 		ws.push_back(omegaStar(row, c));
 		u.push_back(row.v_WP.x() / c.wind);
 		v.push_back(row.v_WP.y() / c.wind);
+		w.push_back(row.v_WP.z() / c.wind);
+		crosswind = crosswind || row.x_WP.z() != 0 || row.v_WP.z() != 0;
 		if (scaled) {
 			kt.push_back(ktStar(row.t, r, c));
 			kx.push_back(kxStar(row.x_WP.x(), r, c));
@@ -72,9 +76,10 @@ Canvas flightPlot(const FlightConfig& c, const FlightResult& r)
 	Plot p1;
 	p1.title = "trajectory";
 	p1.xLabel = "x [m]";
-	p1.yLabel = "y [m]";
-	p1.yMin = 0;
-	p1.series.push_back({x, y, kBlue, 2, false, "centroid", {}});
+	p1.yLabel = crosswind ? "y, z [m]" : "y [m]";
+	if (!crosswind) p1.yMin = 0;
+	p1.series.push_back({x, y, kBlue, 2, false, crosswind ? "height y" : "centroid", {}});
+	if (crosswind) p1.series.push_back({x, z, kOrange, 2, true, "crosswind drift z", {}});
 	p1.legend = LegendCorner::TopRight;
 	drawPlot(cv, 0, top, pw, ph, p1);
 
@@ -95,6 +100,7 @@ Canvas flightPlot(const FlightConfig& c, const FlightResult& r)
 	p3.yLabel = "velocity / U";
 	p3.series.push_back({t, u, kBlue, 2, false, "u/U", {}});
 	p3.series.push_back({t, v, kGreen, 2, false, "v/U", {}});
+	if (crosswind) p3.series.push_back({t, w, kOrange, 2, true, "w/U (crosswind)", {}});
 	p3.legend = LegendCorner::BottomLeft;
 	drawPlot(cv, 0, top + ph, pw, ph, p3);
 
