@@ -255,6 +255,36 @@ void drawScene(const Scene& scene, Canvas& cv, DebugDrawRenderer& dd, const Boun
 	}
 }
 
+// numbered axes of the plan view: x along the grid's far edge (+Z, the bottom of the view), z
+// along its upwind edge, every 10 or 20 m (x) and 5 or 10 m (z), on grid lines
+void drawPlanAxes(Canvas& cv, DebugDrawRenderer& dd, const Bounds& box)
+{
+	const Rgb ink{60, 60, 60};
+	const double extentX = box.hi.x() - box.lo.x(), extentZ = box.hi.z() - box.lo.z();
+	const double stepX = extentX > 100 ? 20 : 10, stepZ = extentZ > 40 ? 10 : 5;
+	char buf[32];
+	double px, py;
+	int labelW = 0;
+	for (double x = stepX * std::ceil(box.lo.x() / stepX); x <= box.hi.x() + 1e-9; x += stepX)
+	{
+		if (!dd.project(btVector3(x, 0, box.hi.z()), px, py)) continue;
+		cv.line(px, py, px, py + 4, ink);
+		std::snprintf(buf, sizeof buf, "%g", x + 0.0);  // + 0.0: no "-0"
+		cv.text(int(px) - cv.textWidth(buf) / 2, int(py) + 6, buf, ink);
+	}
+	for (double z = stepZ * std::ceil(box.lo.z() / stepZ); z <= box.hi.z() + 1e-9; z += stepZ)
+	{
+		if (!dd.project(btVector3(box.lo.x(), 0, z), px, py)) continue;
+		cv.line(px - 4, py, px, py, ink);
+		std::snprintf(buf, sizeof buf, "%g", z + 0.0);
+		cv.text(int(px) - 6 - cv.textWidth(buf), int(py) - 4, buf, ink);
+		labelW = std::max(labelW, cv.textWidth(buf));
+	}
+	if (dd.project(btVector3(box.hi.x(), 0, box.hi.z()), px, py)) cv.text(int(px) + 8, int(py) + 6, "x [m]", ink);
+	if (dd.project(btVector3(box.lo.x(), 0, 0.5 * (box.lo.z() + box.hi.z())), px, py))
+		cv.textVertical(int(px) - 10 - labelW - cv.textHeight(), int(py) - cv.textWidth("z [m]") / 2, "z [m]", ink);
+}
+
 // the picture, stacked: a perspective view on top, then orthographic plan and elevation views
 // at full width (wind-borne paths are long along X), title, legend and scale notes
 Canvas picture(Scene& scene, const std::string& title)
@@ -315,6 +345,7 @@ Canvas picture(Scene& scene, const std::string& title)
 	Canvas planView(vw, ph, paper), elevView(vw, eh, paper);
 	DebugDrawRenderer dp(planView, plan), de(elevView, elev);
 	drawScene(scene, planView, dp, content.box, false);
+	drawPlanAxes(planView, dp, content.box);
 	drawScene(scene, elevView, de, content.box, false);
 	char buf[160];
 	std::snprintf(buf, sizeof buf, "plan (from above): X right, Z down; grid 5 m; 1 px = %.3f m", mPerPxPlan);
