@@ -205,6 +205,7 @@ int run(int argc, char** argv)
 	if (plotPath == outPath || plotPath == sumPath)
 		throw InputError("--plot = '" + plotPath + "' is out of range: must differ from --out and --summary");
 
+	if (!pvdDir.empty()) checkParaViewFolder(pvdDir);
 	// open the three temporaries first: an unwritable path fails before the flight
 	auto open = [](const char* option, const std::string& path) {
 		try {

@@ -18,6 +18,7 @@
 #include "canvas.h"
 #include "cli.h"
 #include "debug_draw_renderer.h"
+#include "paraview_output.h"
 #include "scene.h"
 #include "windborne/errors.h"
 
@@ -433,6 +434,7 @@ int run(int argc, char** argv)
 	const std::string out = cli.text("out", ".");
 	const std::string pvd = cli.text("pvd", "");
 	if (!isDirectory(out)) throw InputError("--out = '" + out + "' is not an existing directory");
+	if (!pvd.empty()) checkParaViewFolder(pvd);
 
 	SceneDef def;
 	def.buildings = town();

@@ -1,7 +1,6 @@
 #include "paraview_output.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -68,6 +67,20 @@ const FlightRow& rowNotAfter(const std::vector<FlightRow>& rows, double t)
 
 }  // namespace
 
+void checkParaViewFolder(const std::string& dir)
+{
+	struct stat st;
+	if (::stat(dir.c_str(), &st) == 0)
+	{
+		if (!S_ISDIR(st.st_mode)) throw InputError("--pvd = '" + dir + "' is a file: must be a folder");
+		return;
+	}
+	const std::size_t slash = dir.find_last_of('/');
+	const std::string parent = slash == std::string::npos ? "." : (slash == 0 ? "/" : dir.substr(0, slash));
+	if (::stat(parent.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+		throw InputError("--pvd = '" + dir + "' cannot be created: its parent folder '" + parent + "' does not exist");
+}
+
 std::string trajectoriesVtp(const std::vector<RecordedBody>& bodies)
 {
 	std::size_t points = 0;
@@ -119,6 +132,7 @@ long writeParaViewFlights(const std::string& dir, const std::vector<RecordedBody
 	if (!(every >= 0) || !std::isfinite(every))
 		throw InputError("--pvd-every = " + num(every) + " s is out of range: must be >= 0 s");
 	const std::string text = trajectoriesVtp(bodies);
+	checkParaViewFolder(dir);
 	struct stat st;
 	if (::stat(dir.c_str(), &st) != 0 && ::mkdir(dir.c_str(), 0777) != 0)
 		throw InputError("--pvd = '" + dir + "' cannot be created: its parent folder must exist and be writable");

@@ -32,6 +32,10 @@ struct RecordedBody
 // Throws wb::InputError naming --pvd for a folder that cannot be made or a non-finite value.
 long writeParaViewFlights(const std::string& dir, const std::vector<RecordedBody>& bodies, double every);
 
+// Throws wb::InputError naming --pvd unless `dir` is a folder or can be made as one (its parent
+// is a folder): the tools call it before a run, so a bad path fails before any work.
+void checkParaViewFolder(const std::string& dir);
+
 // The polylines file's text (DIR/trajectories.vtp).
 std::string trajectoriesVtp(const std::vector<RecordedBody>& bodies);
 

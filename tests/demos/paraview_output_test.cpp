@@ -218,5 +218,14 @@ TEST(ParaViewOutput, WbFlightPvdTrajectoryEqualsItsCsv)
 	EXPECT_EQ(std::count_if(pvd.begin(), pvd.end(), [](const Element& e) { return e.name == "DataSet"; }), 4);
 }
 
+TEST(ParaViewOutput, WbFlightRefusesPvdFolderWithoutParentBeforeTheFlight)
+{
+	TempDir dir("pvd_flight");
+	const auto r = runTool("wb_flight", {"--pvd", "no/such/folder"}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--pvd = 'no/such/folder'"), std::string::npos) << r.err;
+	EXPECT_TRUE(dir.entries().empty());  // no trajectory, summary or plot
+}
+
 }  // namespace
 }  // namespace wb
