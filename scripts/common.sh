@@ -9,7 +9,7 @@ WB_JOBS="${WB_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 WB_PACKAGES=(build-essential cmake pkg-config libbullet-dev libeigen3-dev
              libgtest-dev libgmock-dev libbenchmark-dev libfftw3-dev zlib1g-dev libcli11-dev
              libtomlplusplus-dev
-             libglfw3-dev libgl-dev libegl-dev libopengl-dev libegl-mesa0)  # wb_view (3D viewer)
+             libglfw3-dev libgl-dev libegl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri)  # wb_view
 
 wb_install_deps() {
   local missing=()
