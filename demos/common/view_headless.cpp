@@ -36,27 +36,42 @@ HeadlessGl::HeadlessGl(int width, int height) : m_width(width), m_height(height)
 	EGLint major = 0, minor = 0;
 	if (!eglInitialize(display, &major, &minor)) fail("eglInitialize");
 	m_display = display;
-	const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-	                                EGL_BLUE_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
-	EGLConfig config;
-	EGLint count = 0;
-	if (!eglChooseConfig(display, configAttribs, &config, 1, &count) || count < 1) fail("eglChooseConfig");
-	const EGLint surfaceAttribs[] = {EGL_WIDTH, width, EGL_HEIGHT, height, EGL_NONE};
-	m_surface = eglCreatePbufferSurface(display, config, surfaceAttribs);
-	if (m_surface == EGL_NO_SURFACE) fail("eglCreatePbufferSurface");
-	if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API)");
-	m_context = eglCreateContext(display, config, EGL_NO_CONTEXT, nullptr);
-	if (m_context == EGL_NO_CONTEXT) fail("eglCreateContext");
-	if (!eglMakeCurrent(display, m_surface, m_surface, m_context)) fail("eglMakeCurrent");
+	try
+	{
+		const EGLint configAttribs[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
+		                                EGL_BLUE_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+		EGLConfig config;
+		EGLint count = 0;
+		if (!eglChooseConfig(display, configAttribs, &config, 1, &count) || count < 1) fail("eglChooseConfig");
+		const EGLint surfaceAttribs[] = {EGL_WIDTH, width, EGL_HEIGHT, height, EGL_NONE};
+		m_surface = eglCreatePbufferSurface(display, config, surfaceAttribs);
+		if (m_surface == EGL_NO_SURFACE) fail("eglCreatePbufferSurface");
+		if (!eglBindAPI(EGL_OPENGL_API)) fail("eglBindAPI(EGL_OPENGL_API)");
+		m_context = eglCreateContext(display, config, EGL_NO_CONTEXT, nullptr);
+		if (m_context == EGL_NO_CONTEXT) fail("eglCreateContext");
+		if (!eglMakeCurrent(display, m_surface, m_surface, m_context)) fail("eglMakeCurrent");
+	}
+	catch (...)
+	{
+		release();
+		throw;
+	}
 }
 
 HeadlessGl::~HeadlessGl()
 {
+	release();
+}
+
+void HeadlessGl::release()
+{
 	EGLDisplay display = m_display;
 	eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
-	if (m_context) eglDestroyContext(display, m_context);
-	if (m_surface) eglDestroySurface(display, m_surface);
+	if (m_context != EGL_NO_CONTEXT) eglDestroyContext(display, m_context);
+	if (m_surface != EGL_NO_SURFACE) eglDestroySurface(display, m_surface);
 	eglTerminate(display);
+	m_context = EGL_NO_CONTEXT;
+	m_surface = EGL_NO_SURFACE;
 }
 
 std::string HeadlessGl::renderer() const

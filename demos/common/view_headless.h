@@ -28,6 +28,8 @@ public:
 	Canvas read() const;
 
 private:
+	void release();  // the context, the surface and the display connection
+
 	int m_width, m_height;
 	void* m_display = nullptr;
 	void* m_surface = nullptr;
