@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "png_decode.h"
 #include "tool_runner.h"
 
 namespace wb {
@@ -567,6 +568,32 @@ TEST(FlightCli, DefaultStepRunsFromTwoThousandMetres)
 		EXPECT_TRUE(dir.entries().empty());
 	}
 	EXPECT_EQ(messages[0], messages[1]);
+}
+
+// the pixels of the plot's crosswind colour (230, 120, 0) in its left half: the trajectory and
+// velocity panels, where only the crosswind drift z and w/U use it
+int crosswindInkLeftHalf(const std::string& png)
+{
+	const testing_tools::DecodedPng d = testing_tools::decodePng(png);
+	int n = 0;
+	for (int y = 0; y < d.height; ++y)
+		for (int x = 0; x < d.width / 2; ++x)
+		{
+			const Rgb c = d.at(x, y);
+			n += c.r == 230 && c.g == 120 && c.b == 0;
+		}
+	return n;
+}
+
+TEST(FlightCli, PlotShowsCrosswindDriftOnlyForFlightsLeavingThePlane)
+{
+	TempDir planar("wb_flight_plot"), spatial("wb_flight_plot");
+	ToolRun r = runTool("wb_flight", {"--duration", "1"}, planar);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	r = runTool("wb_flight", {"--model", "qs3d", "--yaw", "30", "--duration", "1"}, spatial);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_EQ(crosswindInkLeftHalf(testing_tools::readText(planar.file("plot.png"))), 0);
+	EXPECT_GT(crosswindInkLeftHalf(testing_tools::readText(spatial.file("plot.png"))), 300);
 }
 
 }  // namespace
