@@ -1,10 +1,12 @@
 #include "view_replay.h"
 
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
 
+#include "cli.h"
 #include "json.h"
 #include "trajectory_csv.h"
 #include "windborne/errors.h"
@@ -63,19 +65,18 @@ void readImpacts(Replay& r, const std::string& path)
 		std::istringstream f(line);
 		std::string cell[5];
 		for (std::string& c : cell) std::getline(f, c, ',');
-		try
-		{
-			const long i = std::stol(cell[0]);
-			if (i < 0 || i >= long(r.bodies.size())) throw std::out_of_range("plate");
-			ReplayBody& b = r.bodies[std::size_t(i)];
-			b.impact = true;
-			b.t_impact = std::stod(cell[1]);
-			b.x_impact = btVector3(std::stod(cell[2]), std::stod(cell[3]), std::stod(cell[4]));
-		}
-		catch (const std::logic_error&)
-		{
-			throw InputError(path + ", line " + std::to_string(n) + ": '" + line + "' is not an impact row of a plate in scene.json");
-		}
+		long i = -1;
+		double v[4];
+		bool ok = readFiniteNumber(cell[0], v[0]) && v[0] == std::floor(v[0]) && v[0] >= 0 && v[0] < double(r.bodies.size());
+		if (ok) i = long(v[0]);
+		for (int k = 0; k < 4 && ok; ++k) ok = readFiniteNumber(cell[k + 1], v[k]);
+		if (!ok)
+			throw InputError(path + ", line " + std::to_string(n) + ": '" + line +
+			                 "' is not an impact row (plate index of scene.json, t, x, y, z, ...)");
+		ReplayBody& b = r.bodies[std::size_t(i)];
+		b.impact = true;
+		b.t_impact = v[0];
+		b.x_impact = btVector3(v[1], v[2], v[3]);
 	}
 }
 

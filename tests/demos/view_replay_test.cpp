@@ -106,5 +106,27 @@ TEST(ViewReplay, SceneFolderGivesBuildingsPlatesAndImpactsOfSceneJson)
 	EXPECT_EQ(r.t_end, 2.0);
 }
 
+TEST(ViewReplay, MalformedImpactRowIsRefusedNamingFileAndLine)
+{
+	TempDir dir("view_replay");
+	const ReplayBody b = twoRows();
+	writeFileAtomically(dir.file("p0.csv"), trajectoryCsv(b.rows));
+	writeFileAtomically(dir.file("scene.json"),
+	                    R"({"buildings": [], "plates": [{"trajectory": "p0.csv", "length": 1, "width": 1, "thickness": 0.02}]})");
+	for (const char* row : {"0,1.5,7kg,0,8,3,4,5,ground", "1,1.5,7,0,8,3,4,5,ground", "0.5,1,1,1,1,1,1,1,ground"})
+	{
+		writeFileAtomically(dir.file("scene_impacts.csv"), std::string("plate,t,x,y,z,speed,kinetic_energy,momentum,hit\n") + row + "\n");
+		try
+		{
+			loadReplay(dir.path(), PlateGeometry());
+			ADD_FAILURE() << "no error for " << row;
+		}
+		catch (const InputError& e)
+		{
+			EXPECT_NE(std::string(e.what()).find("scene_impacts.csv, line 2"), std::string::npos) << e.what();
+		}
+	}
+}
+
 }  // namespace
 }  // namespace wb
