@@ -54,8 +54,9 @@ void spanTimes(Replay& r)
 	}
 }
 
-// the first impacts of a scene (plate,t,x,y,z,speed,kinetic_energy,momentum,hit)
-void readImpacts(Replay& r, const std::string& path)
+// the first impacts of a scene's plates (plate,t,x,y,z,speed,kinetic_energy,momentum,hit); the
+// plates are the first `plates` bodies
+void readImpacts(Replay& r, std::size_t plates, const std::string& path)
 {
 	std::istringstream in(readText(path));
 	std::string line;
@@ -67,7 +68,7 @@ void readImpacts(Replay& r, const std::string& path)
 		for (std::string& c : cell) std::getline(f, c, ',');
 		long i = -1;
 		double v[4];
-		bool ok = readFiniteNumber(cell[0], v[0]) && v[0] == std::floor(v[0]) && v[0] >= 0 && v[0] < double(r.bodies.size());
+		bool ok = readFiniteNumber(cell[0], v[0]) && v[0] == std::floor(v[0]) && v[0] >= 0 && v[0] < double(plates);
 		if (ok) i = long(v[0]);
 		for (int k = 0; k < 4 && ok; ++k) ok = readFiniteNumber(cell[k + 1], v[k]);
 		if (!ok)
@@ -99,22 +100,32 @@ Replay loadSceneFolder(const std::string& dir)
 			for (int k = 0; k < 3; ++k) requirePositive((descPath + ": buildings[].size").c_str(), def.size[k], "m");
 			r.buildings.push_back(def);
 		}
-		for (const Json& p : d["plates"].elements())
+		// the plates, then the roof sheets (a scene with roofs)
+		std::size_t plates = 0;
+		for (const char* kind : {"plates", "sheets"})
 		{
-			ReplayBody body;
-			body.name = "plate " + std::to_string(r.bodies.size());
-			body.geometry.length = p["length"].asNumber();
-			body.geometry.width = p["width"].asNumber();
-			body.geometry.thickness = p["thickness"].asNumber();
-			checkGeometry(body.geometry, descPath + ": plates[" + std::to_string(r.bodies.size()) + "]");
-			body.rows = readTrajectoryCsv(dir + "/" + p["trajectory"].asString());
-			if (body.rows.empty()) throw InputError(dir + "/" + p["trajectory"].asString() + " has no rows: must hold at least one");
-			body.colour = replayColour(int(r.bodies.size()));
-			r.bodies.push_back(std::move(body));
+			if (!d.has(kind)) continue;
+			const std::string single = std::string(kind) == "plates" ? "plate " : "sheet ";
+			int k = 0;
+			for (const Json& p : d[kind].elements())
+			{
+				ReplayBody body;
+				body.name = single + std::to_string(k);
+				body.geometry.length = p["length"].asNumber();
+				body.geometry.width = p["width"].asNumber();
+				body.geometry.thickness = p["thickness"].asNumber();
+				checkGeometry(body.geometry, descPath + ": " + kind + "[" + std::to_string(k++) + "]");
+				const std::string file = dir + "/" + p["trajectory"].asString();
+				body.rows = readTrajectoryCsv(file);
+				if (body.rows.empty()) throw InputError(file + " has no rows: must hold at least one");
+				body.colour = replayColour(int(r.bodies.size()));
+				r.bodies.push_back(std::move(body));
+			}
+			if (single == "plate ") plates = r.bodies.size();
 		}
-		if (r.bodies.empty()) throw InputError(descPath + " lists no plates: must list at least one");
+		if (r.bodies.empty()) throw InputError(descPath + " lists no plates or sheets: must list at least one");
 		const std::string impacts = dir + "/scene_impacts.csv";
-		if (::stat(impacts.c_str(), &st) == 0) readImpacts(r, impacts);
+		if (::stat(impacts.c_str(), &st) == 0) readImpacts(r, plates, impacts);
 		spanTimes(r);
 		return r;
 	}

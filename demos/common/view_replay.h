@@ -3,8 +3,8 @@
 //
 // Sources: a trajectory CSV of one flight (wb_flight --out, wb_sweep's flight_a<alpha0>_traj.csv;
 // the plate size is given by the caller, the CSV does not record it), or a wb_scene output folder
-// (scene.json names each plate's CSV and size and the buildings; scene_impacts.csv gives the first
-// impacts). World axes X along-wind, Y up (ground y = 0), Z crosswind; SI units.
+// (scene.json names the buildings and each plate's and roof sheet's CSV and size; scene_impacts.csv
+// gives the plates' first impacts). World axes X along-wind, Y up (ground y = 0), Z crosswind; SI units.
 #ifndef WINDBORNE_DEMOS_VIEW_REPLAY_H
 #define WINDBORNE_DEMOS_VIEW_REPLAY_H
 
@@ -22,7 +22,7 @@ namespace wb {
 // One recorded body: a plate (body axes: length along x, thickness along y, width along z).
 struct ReplayBody
 {
-	std::string name;               // "plate 3" or the CSV's file name
+	std::string name;               // "plate 3", "sheet 0" or the CSV's file name
 	PlateGeometry geometry;         // [m]
 	std::vector<FlightRow> rows;    // at least one row, times increasing
 	btVector3 colour{0.85, 0.1, 0.1};  // display colour, components in [0, 1]
