@@ -81,7 +81,7 @@ TEST(ViewReplay, FolderWithoutSceneJsonIsRefusedNamingIt)
 	}
 }
 
-TEST(ViewReplay, SceneFolderGivesBuildingsPlatesAndImpactsOfSceneJson)
+TEST(ViewReplay, SceneFolderGivesBuildingsPlatesSheetsAndImpactsOfSceneJson)
 {
 	TempDir dir("view_replay");
 	const ReplayBody b = twoRows();
@@ -90,15 +90,19 @@ TEST(ViewReplay, SceneFolderGivesBuildingsPlatesAndImpactsOfSceneJson)
 	writeFileAtomically(dir.file("scene.json"),
 	                    R"({"buildings": [{"center": [1, 2, 3], "size": [4, 4, 6]}],
 	                        "plates": [{"trajectory": "p0.csv", "length": 1.5, "width": 0.5, "thickness": 0.01},
-	                                   {"trajectory": "p1.csv", "length": 1, "width": 1, "thickness": 0.02}]})");
+	                                   {"trajectory": "p1.csv", "length": 1, "width": 1, "thickness": 0.02}],
+	                        "sheets": [{"trajectory": "p1.csv", "length": 3, "width": 2, "thickness": 0.01}]})");
 	writeFileAtomically(dir.file("scene_impacts.csv"), "plate,t,x,y,z,speed,kinetic_energy,momentum,hit\n1,1.5,7,0,8,3,4,5,ground\n");
 	const Replay r = loadReplay(dir.path(), PlateGeometry());
 	ASSERT_EQ(r.buildings.size(), 1u);
 	EXPECT_EQ(r.buildings[0].center_W, btVector3(1, 2, 3));
 	EXPECT_EQ(r.buildings[0].size, btVector3(4, 4, 6));
-	ASSERT_EQ(r.bodies.size(), 2u);
+	ASSERT_EQ(r.bodies.size(), 3u);  // two plates, then the roof sheet
 	EXPECT_EQ(r.bodies[0].geometry.length, 1.5);
 	EXPECT_EQ(r.bodies[1].geometry.thickness, 0.02);
+	EXPECT_EQ(r.bodies[2].name, "sheet 0");
+	EXPECT_EQ(r.bodies[2].geometry.length, 3);
+	EXPECT_FALSE(r.bodies[2].impact);
 	EXPECT_FALSE(r.bodies[0].impact);
 	EXPECT_TRUE(r.bodies[1].impact);
 	EXPECT_EQ(r.bodies[1].x_impact, btVector3(7, 0, 8));
