@@ -227,5 +227,25 @@ TEST(ParaViewOutput, WbFlightRefusesPvdFolderWithoutParentBeforeTheFlight)
 	EXPECT_TRUE(dir.entries().empty());  // no trajectory, summary or plot
 }
 
+TEST(ParaViewOutput, WbScenePvdHasOnePolylinePerPlateAndFilesEvery50Ms)
+{
+	TempDir dir("pvd_scene");
+	const auto r = runTool("wb_scene", {"--plates", "2", "--duration", "0.2", "--out", ".", "--pvd", "pv"}, dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	std::size_t appended;
+	const std::vector<Element> xml = parseXml(readText(dir.file("pv/trajectories.vtp")), appended);
+	EXPECT_EQ(find(xml, "Piece").attr.at("NumberOfLines"), "2");
+	// rows every 5 ms from 0 to 0.195 s: body files at 0, 0.05, 0.1, 0.15 and the last row
+	const std::vector<FlightRow> csv = readTrajectoryCsv(dir.file("scene_plate_00.csv"));
+	EXPECT_EQ(find(xml, "Piece").attr.at("NumberOfPoints"), std::to_string(2 * csv.size()));
+	const std::vector<Element> pvd = parseXml(readText(dir.file("pv/bodies.pvd")), appended);
+	std::vector<double> times;
+	for (const Element& e : pvd)
+		if (e.name == "DataSet") times.push_back(std::stod(e.attr.at("timestep")));
+	ASSERT_EQ(times.size(), 5u);
+	EXPECT_NEAR(times[1], 0.05, 1e-12);
+	EXPECT_EQ(times.back(), csv.back().t);
+}
+
 }  // namespace
 }  // namespace wb
