@@ -273,7 +273,7 @@ void ReplayRenderer::posePlates(double t)
 	m_objects->world.updateAabbs();
 }
 
-void ReplayRenderer::drawSolids(double t)
+void ReplayRenderer::drawSolids()
 {
 	// ground: one quad well beyond the grid, pushed back in depth so grid lines stay on top
 	const ViewStyle& s = m_style;
@@ -378,7 +378,7 @@ void ReplayRenderer::draw(double t, const OrbitCamera& camera, int width, int he
 	glDisable(GL_LIGHTING);
 	glShadeModel(GL_FLAT);
 	glLineWidth(m_style.lineWidth);
-	drawSolids(t);
+	drawSolids();
 	drawPaths(t);
 	drawTimeBar(t, width, height);
 }

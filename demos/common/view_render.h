@@ -114,7 +114,7 @@ public:
 private:
 	struct Objects;
 	void posePlates(double t);
-	void drawSolids(double t);
+	void drawSolids();
 	void drawPaths(double t);
 	void drawTimeBar(double t, int width, int height);
 
