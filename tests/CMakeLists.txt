@@ -48,3 +48,8 @@ if(TARGET windborne_view)
   add_dependencies(view_tests wb_view wb_scene wb_flight)
   gtest_discover_tests(view_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
 endif()
+
+# tests/python: the Python module, run by pytest with the module's Python.
+if(WB_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
