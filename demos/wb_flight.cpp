@@ -21,6 +21,7 @@
 #include "flight.h"
 #include "flight_options.h"
 #include "json.h"
+#include "paraview_output.h"
 #include "plot.h"
 #include "provenance.h"
 #include "trajectory_csv.h"
@@ -38,15 +39,19 @@ Canvas flightPlot(const FlightConfig& c, const FlightResult& r)
 	Canvas cv(W, H);
 	// the flight up to the impact (the final row after the contact step is left out)
 	const bool scaled = gravityScaled(c);
-	std::vector<double> t, x, y, ws, u, v, kt, kx;
+	std::vector<double> t, x, y, z, ws, u, v, w, kt, kx;
+	bool crosswind = false;  // a 3D flight that leaves the plane z = 0
 	for (const FlightRow& row : r.all) {
 		if (r.landed && row.t > r.flight_time) break;
 		t.push_back(row.t);
 		x.push_back(row.x_WP.x());
 		y.push_back(row.x_WP.y());
+		z.push_back(row.x_WP.z());
 		ws.push_back(omegaStar(row, c));
 		u.push_back(row.v_WP.x() / c.wind);
 		v.push_back(row.v_WP.y() / c.wind);
+		w.push_back(row.v_WP.z() / c.wind);
+		crosswind = crosswind || row.x_WP.z() != 0 || row.v_WP.z() != 0;
 		if (scaled) {
 			kt.push_back(ktStar(row.t, r, c));
 			kx.push_back(kxStar(row.x_WP.x(), r, c));
@@ -71,9 +76,10 @@ Canvas flightPlot(const FlightConfig& c, const FlightResult& r)
 	Plot p1;
 	p1.title = "trajectory";
 	p1.xLabel = "x [m]";
-	p1.yLabel = "y [m]";
-	p1.yMin = 0;
-	p1.series.push_back({x, y, kBlue, 2, false, "centroid", {}});
+	p1.yLabel = crosswind ? "y, z [m]" : "y [m]";
+	if (!crosswind) p1.yMin = 0;
+	p1.series.push_back({x, y, kBlue, 2, false, crosswind ? "height y" : "centroid", {}});
+	if (crosswind) p1.series.push_back({x, z, kOrange, 2, true, "crosswind drift z", {}});
 	p1.legend = LegendCorner::TopRight;
 	drawPlot(cv, 0, top, pw, ph, p1);
 
@@ -94,6 +100,7 @@ Canvas flightPlot(const FlightConfig& c, const FlightResult& r)
 	p3.yLabel = "velocity / U";
 	p3.series.push_back({t, u, kBlue, 2, false, "u/U", {}});
 	p3.series.push_back({t, v, kGreen, 2, false, "v/U", {}});
+	if (crosswind) p3.series.push_back({t, w, kOrange, 2, true, "w/U (crosswind)", {}});
 	p3.legend = LegendCorner::BottomLeft;
 	drawPlot(cv, 0, top + ph, pw, ph, p3);
 
@@ -178,6 +185,14 @@ int run(int argc, char** argv)
 	options.text({"summary", "", "FILE", "", "summary JSON", "groups, impact, flight mode, inputs, version, command line"},
 	             sumPath);
 	options.text({"plot", "", "FILE", "", "plot PNG"}, plotPath);
+	std::string pvdDir;
+	double pvdEvery = 0.05;
+	options.text({"pvd", "", "DIR", "", "ParaView folder (created; its parent must exist)",
+	              "bodies.pvd + bodies_NNNNNN.vtp (the plate's box with velocity, spin, load) and trajectories.vtp; "
+	              "\"\": none"},
+	             pvdDir);
+	options.number({"pvd-every", "", "S", "s", "simulated time between the --pvd body files", "0: every trajectory row"},
+	               pvdEvery, Range::nonNegative());
 	app.footer(stepBoundHelp());
 	if (!parseToolCommandLine(app, argc, argv, std::cout)) return 0;
 	validateFlightConfig(c);
@@ -190,6 +205,7 @@ int run(int argc, char** argv)
 	if (plotPath == outPath || plotPath == sumPath)
 		throw InputError("--plot = '" + plotPath + "' is out of range: must differ from --out and --summary");
 
+	if (!pvdDir.empty()) checkParaViewFolder(pvdDir);
 	// open the three temporaries first: an unwritable path fails before the flight
 	auto open = [](const char* option, const std::string& path) {
 		try {
@@ -241,6 +257,19 @@ int run(int argc, char** argv)
 		std::remove(sumPath.c_str());
 		throw;
 	}
+	long pvdFiles = 0;
+	if (!pvdDir.empty())
+	{
+		std::vector<FlightRow> rows = r.hold_rows;
+		rows.insert(rows.end(), r.rows.begin(), r.rows.end());
+		try {
+			pvdFiles = writeParaViewFlights(pvdDir, {RecordedBody{c.geometry, &rows, c.shape == "sphere"}}, pvdEvery);
+		} catch (...) {
+			for (const std::string* p : {&outPath, &sumPath, &plotPath}) std::remove(p->c_str());
+			throw;
+		}
+	}
+	if (pvdFiles > 0) std::cout << "wb_flight: " << pvdFiles << " body files and trajectories.vtp in " << pvdDir << "\n";
 	std::cout << "wb_flight: " << (r.landed ? "landed" : "still flying") << " at t = " << r.flight_time << " s, x = "
 	          << (r.landed ? r.impact.x_WP.x() : r.all.back().x_WP.x()) << " m, mode " << r.flight_mode << "; wrote "
 	          << outPath << ", " << sumPath << ", " << plotPath << "\n";

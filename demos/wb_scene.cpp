@@ -23,6 +23,7 @@
 #include "cli.h"
 #include "cli11_app.h"
 #include "debug_draw_renderer.h"
+#include "paraview_output.h"
 #include "json.h"
 #include "option_table.h"
 #include "provenance.h"
@@ -332,6 +333,36 @@ void drawScene(const Scene& scene, Canvas& cv, DebugDrawRenderer& dd, const Boun
 	}
 }
 
+// numbered axes of the plan view: x along the grid's far edge (+Z, the bottom of the view), z
+// along its upwind edge, every 10 or 20 m (x) and 5 or 10 m (z), on grid lines
+void drawPlanAxes(Canvas& cv, DebugDrawRenderer& dd, const Bounds& box)
+{
+	const Rgb ink{60, 60, 60};
+	const double extentX = box.hi.x() - box.lo.x(), extentZ = box.hi.z() - box.lo.z();
+	const double stepX = extentX > 100 ? 20 : 10, stepZ = extentZ > 40 ? 10 : 5;
+	char buf[32];
+	double px, py;
+	int labelW = 0;
+	for (double x = stepX * std::ceil(box.lo.x() / stepX); x <= box.hi.x() + 1e-9; x += stepX)
+	{
+		if (!dd.project(btVector3(x, 0, box.hi.z()), px, py)) continue;
+		cv.line(px, py, px, py + 4, ink);
+		std::snprintf(buf, sizeof buf, "%g", x + 0.0);  // + 0.0: no "-0"
+		cv.text(int(px) - cv.textWidth(buf) / 2, int(py) + 6, buf, ink);
+	}
+	for (double z = stepZ * std::ceil(box.lo.z() / stepZ); z <= box.hi.z() + 1e-9; z += stepZ)
+	{
+		if (!dd.project(btVector3(box.lo.x(), 0, z), px, py)) continue;
+		cv.line(px - 4, py, px, py, ink);
+		std::snprintf(buf, sizeof buf, "%g", z + 0.0);
+		cv.text(int(px) - 6 - cv.textWidth(buf), int(py) - 4, buf, ink);
+		labelW = std::max(labelW, cv.textWidth(buf));
+	}
+	if (dd.project(btVector3(box.hi.x(), 0, box.hi.z()), px, py)) cv.text(int(px) + 8, int(py) + 6, "x [m]", ink);
+	if (dd.project(btVector3(box.lo.x(), 0, 0.5 * (box.lo.z() + box.hi.z())), px, py))
+		cv.textVertical(int(px) - 10 - labelW - cv.textHeight(), int(py) - cv.textWidth("z [m]") / 2, "z [m]", ink);
+}
+
 // the picture, stacked: a perspective view on top, then orthographic plan and elevation views
 // at full width (wind-borne paths are long along X), title, legend and scale notes
 Canvas picture(Scene& scene, const std::string& title, const std::vector<std::string>& notes)
@@ -392,6 +423,7 @@ Canvas picture(Scene& scene, const std::string& title, const std::vector<std::st
 	Canvas planView(vw, ph, paper), elevView(vw, eh, paper);
 	DebugDrawRenderer dp(planView, plan), de(elevView, elev);
 	drawScene(scene, planView, dp, content.box, false);
+	drawPlanAxes(planView, dp, content.box);
 	drawScene(scene, elevView, de, content.box, false);
 	char buf[160];
 	std::snprintf(buf, sizeof buf, "plan (from above): X right, Z down; grid 5 m; 1 px = %.3f m", mPerPxPlan);
@@ -497,6 +529,7 @@ struct SceneOptions
 	double duration = 8.0;
 	double dt = 1e-3;
 	std::string out = ".";
+	std::string pvd;
 };
 
 void visitSceneOptions(OptionVisitor& v, SceneOptions& o)
@@ -515,6 +548,9 @@ void visitSceneOptions(OptionVisitor& v, SceneOptions& o)
 	v.number({"dt", "dt", "DT", "s", "Bullet step"}, o.dt, Range{0, kSceneMaxDt, false, true});
 	v.group("Output", "");
 	v.text({"out", "", "DIR", "", "existing output directory"}, o.out);
+	v.text({"pvd", "", "DIR", "", "ParaView folder (created; its parent must exist)",
+	        "bodies.pvd + bodies_NNNNNN.vtp every 0.05 s (plates and roof sheets) and trajectories.vtp; \"\": none"},
+	       o.pvd);
 }
 
 // the built-in town as a scene configuration
@@ -645,6 +681,7 @@ std::vector<std::pair<std::string, std::string>> sceneFiles(Scene& scene, const 
 			std::snprintf(name, sizeof name, "scene_sheet_%02d.csv", i);
 			files.emplace_back(name, sceneTrajectoryCsv(scene.sheetTrajectory(i)));
 		}
+		files.emplace_back("scene.json", sceneDescriptionJson(scene));
 	}
 	files.emplace_back("scene_impacts.csv", impactTableCsv(scene));
 	if (scene.sheetCount() > 0) files.emplace_back("scene_sheets.csv", sheetTableCsv(scene));
@@ -702,6 +739,7 @@ int run(int argc, char** argv)
 			if (app.count(name) > 0)
 				throw InputError(std::string(name) + " cannot be combined with --config: the scene file sets it");
 	if (o.out.empty() || !isDirectory(o.out)) throw InputError("--out = '" + o.out + "' is not an existing directory");
+	if (!o.pvd.empty()) checkParaViewFolder(o.pvd);
 
 	SceneConfig c = o.config.empty() ? builtInTown(o) : readSceneConfig(o.config);
 	// --duration and --dt given with --config replace the file's values
@@ -725,6 +763,7 @@ int run(int argc, char** argv)
 	// everything is computed before any file appears; each file is atomic
 	const auto files = sceneFiles(scene, c, o.config, commandLine);
 	for (const auto& f : files) writeFileAtomically(o.out + "/" + f.first, f.second);
+	if (!o.pvd.empty()) writeSceneParaView(scene, o.pvd, 0.05);
 
 	int hits[4] = {0, 0, 0, 0};
 	for (int i = 0; i < scene.plateCount(); ++i) ++hits[int(scene.hitKind(i))];

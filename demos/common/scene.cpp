@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
+#include "json.h"
+#include "paraview_output.h"
 #include "windborne/errors.h"
 
 namespace wb {
@@ -571,6 +574,81 @@ std::string impactTableCsv(const Scene& scene)
 		  << r.kinetic_energy << ',' << r.momentum << ',' << hitKindName(scene.hitKind(i)) << '\n';
 	}
 	return s.str();
+}
+
+std::string scenePlateFileName(int i)
+{
+	char name[64];
+	std::snprintf(name, sizeof name, "scene_plate_%02d.csv", i);
+	return name;
+}
+
+std::string sceneDescriptionJson(const Scene& scene)
+{
+	auto vec = [](const btVector3& v) {
+		Json a = Json::array();
+		for (int k = 0; k < 3; ++k) a.push(Json(double(v[k])));
+		return a;
+	};
+	Json buildings = Json::array(), plates = Json::array();
+	for (const BuildingDef& b : scene.def().buildings)
+	{
+		Json j = Json::object();
+		j.set("center", vec(b.center_W));
+		j.set("size", vec(b.size));
+		buildings.push(j);
+	}
+	auto body = [](const std::string& file, const PlateGeometry& g) {
+		Json j = Json::object();
+		j.set("trajectory", file);
+		j.set("length", g.length);
+		j.set("width", g.width);
+		j.set("thickness", g.thickness);
+		return j;
+	};
+	for (int i = 0; i < scene.plateCount(); ++i) plates.push(body(scenePlateFileName(i), scene.plate(i).geometry()));
+	Json sheets = Json::array();
+	for (int i = 0; i < scene.sheetCount(); ++i)
+	{
+		char name[64];
+		std::snprintf(name, sizeof name, "scene_sheet_%02d.csv", i);
+		sheets.push(body(name, scene.sheet(i).geometry()));
+	}
+	Json d = Json::object();
+	d.set("buildings", buildings);
+	d.set("plates", plates);
+	d.set("sheets", sheets);
+	return d.dump(2) + "\n";
+}
+
+long writeSceneParaView(const Scene& scene, const std::string& dir, double every)
+{
+	// the plates' rows, then the roof sheets'
+	const int n = scene.plateCount() + scene.sheetCount();
+	std::vector<std::vector<FlightRow>> rows(static_cast<std::size_t>(n));
+	std::vector<RecordedBody> bodies;
+	for (int i = 0; i < n; ++i)
+	{
+		const std::vector<TrajectoryRow>& recorded =
+		    i < scene.plateCount() ? scene.trajectory(i) : scene.sheetTrajectory(i - scene.plateCount());
+		for (const TrajectoryRow& t : recorded)
+		{
+			FlightRow r;
+			r.t = t.t;
+			r.x_WP = t.x_WP;
+			r.q_WP = t.q_WP;
+			r.v_WP = t.v_WP;
+			r.w_WP = t.w_WP;
+			r.F_W = t.F_W;
+			r.M_W = t.M_W;
+			r.step = t.step;
+			rows[std::size_t(i)].push_back(r);
+		}
+	}
+	for (int i = 0; i < scene.plateCount(); ++i) bodies.push_back(RecordedBody{scene.plate(i).geometry(), &rows[std::size_t(i)]});
+	for (int i = 0; i < scene.sheetCount(); ++i)
+		bodies.push_back(RecordedBody{scene.sheet(i).geometry(), &rows[std::size_t(scene.plateCount() + i)]});
+	return writeParaViewFlights(dir, bodies, every);
 }
 
 std::string sheetTableCsv(const Scene& scene)

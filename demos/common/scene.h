@@ -205,6 +205,17 @@ std::string sceneTrajectoryCsv(const std::vector<TrajectoryRow>& rows);
 // The impact table: plate,t,x,y,z,speed,kinetic_energy,momentum,hit (hit = ground|building|plate);
 // one line per plate that hit something, in plate order.
 std::string impactTableCsv(const Scene& scene);
+// The scene's geometry as JSON, for viewers of the output folder: {"buildings": [{"center": [x,y,z],
+// "size": [sx,sy,sz]}, ...], "plates": [{"trajectory": "scene_plate_00.csv", "length": L, "width": W,
+// "thickness": T}, ...], "sheets": [the roof sheets alike, "scene_sheet_00.csv", ...]} in metres
+// (body axes: length along x, thickness y, width z).
+std::string sceneDescriptionJson(const Scene& scene);
+// The name of plate i's trajectory CSV in a scene output folder ("scene_plate_07.csv").
+std::string scenePlateFileName(int i);
+// The plates' and roof sheets' flights for ParaView in `dir` (paraview_output.h: bodies.pvd, bodies_NNNNNN.vtp every
+// `every` seconds, trajectories.vtp), the same rows as the trajectory CSVs. Returns the number of
+// body files; throws wb::InputError naming --pvd.
+long writeSceneParaView(const Scene& scene, const std::string& dir, double every);
 
 // The roof-sheet table: sheet,roof,index,face,zone,cp_net,area,strength,fasteners,fasteners_broken,
 // failed,t_fail,u_fail,x_fail,y_fail,z_fail,landed,t_land,x_land,y_land,z_land,hit,grounded,

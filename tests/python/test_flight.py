@@ -115,7 +115,7 @@ def test_unknown_keyword_raises_value_error_naming_it(run_tool, tmp_path):
     message = str(error.value)
     assert message.startswith("unknown option --bogus-option: known options are --model, --coefficients,")
     # the tool lists the same options, then its own outputs, --help and --version
-    assert out.stderr.strip() == "wb_flight: " + message + ", --out, --summary, --plot, --help, --version"
+    assert out.stderr.strip() == "wb_flight: " + message + ", --out, --summary, --plot, --pvd, --pvd-every, --help, --version"
     # the tool's own --help is not an option of fly()
     with pytest.raises(ValueError, match=r"^unknown option --help:"):
         windborne.fly(help=True)
@@ -140,7 +140,7 @@ def test_value_of_no_accepted_type_raises_value_error():
 def test_every_wb_flight_option_is_a_documented_keyword(run_tool):
     out = run_tool("wb_flight", "--help")
     assert out.returncode == 0
-    options = set(re.findall(r"^\s+--([a-z0-9-]+)", out.stdout, re.M)) - {"help", "version", "out", "summary", "plot"}
+    options = set(re.findall(r"^\s+--([a-z0-9-]+)", out.stdout, re.M)) - {"help", "version", "out", "summary", "plot", "pvd", "pvd-every"}
     assert {"model", "alpha0", "wind", "air-density", "v0", "hinge"} <= options
     documented = set(re.findall(r"^    ([a-z0-9_]+): ", windborne.fly.__doc__, re.M))
     assert documented == {name.replace("-", "_") for name in options}
