@@ -151,6 +151,13 @@ void Cli11Options::vector(const OptionInfo& o, double* values, int n, const Rang
 	    });
 }
 
+void Cli11Options::custom(const OptionInfo& o, std::function<void(const std::string&)> check,
+                          std::function<void(const std::string&)> assign)
+{
+	if (omitted(o)) return;
+	add(o, o.help, std::move(check), std::move(assign));
+}
+
 void Cli11Options::repeatedText(const OptionInfo& o, std::vector<std::string>& values)
 {
 	if (omitted(o)) return;
@@ -185,6 +192,14 @@ bool parseToolCommandLine(CLI::App& app, int argc, const char* const* argv, std:
 
 std::string toolFailureMessage(const CLI::App* app, const CLI::Error& e)
 {
+	// the subcommand being parsed, if any: its options are the ones the message lists
+	while (app) {
+		const CLI::App* chosen = nullptr;
+		for (const CLI::App* s : app->get_subcommands())
+			if (!s->get_name().empty()) chosen = s;
+		if (!chosen) break;
+		app = chosen;
+	}
 	const std::string what = e.what();
 	// CLI11 prefixes the option's name: "--mass: <message>"
 	const std::size_t colon = what.find(": ");

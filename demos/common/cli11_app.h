@@ -17,6 +17,7 @@
 #ifndef WINDBORNE_DEMOS_CLI11_APP_H
 #define WINDBORNE_DEMOS_CLI11_APP_H
 
+#include <functional>
 #include <iosfwd>
 #include <set>
 #include <string>
@@ -48,6 +49,11 @@ public:
 	void text(const OptionInfo& o, std::string& value) override;
 	void flag(const OptionInfo& o, bool& value) override;
 	void vector(const OptionInfo& o, double* values, int n, const Range& component) override;
+
+	// An option taking one value whose help line is o.help as written (the caller states the
+	// default): `check` throws InputError for a bad value, `assign` stores a good one.
+	void custom(const OptionInfo& o, std::function<void(const std::string&)> check,
+	            std::function<void(const std::string&)> assign);
 
 	// A text option that may be given several times, each time with one value; the values are
 	// appended to `values` in command-line order (not an option-table visit: tools call it directly).

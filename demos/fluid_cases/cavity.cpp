@@ -21,8 +21,13 @@ namespace ghia = wb::ghia1982;
 }  // namespace
 
 WB_FLUID_CASE(runCavity, "cavity",
-	"lid-driven cavity; --n N (128), --re RE (100; Ghia tables for 100/400/1000), --steps K, --dt DT, "
-	"--tol T (1e-6, steady |du/dt|), --t-max T (200), --cfl C, --implicit 1 (Crank-Nicolson viscosity), --advection central|quick, --vtk 1")
+	"lid-driven cavity to steady state (--n default 128, --re default 100; Ghia tables for 100, 400, 1000)",
+	wb::fluid_cases::join({{{"tol", "T", "steady-state tolerance on max |du/dt| (default 1e-6)"},
+	                        {"t-max", "T", "end time without --steps or a steady state (default 200)"},
+	                        {"cfl", "C", "CFL number of the adaptive step (default 0.5)"},
+	                        {"implicit", "0|1", "1: Crank-Nicolson viscosity (default 0)"},
+	                        {"vtk", "0|1", "1: also write cavity.vtk (default 0)"}},
+	                       numerics::options()}))
 {
 	const int n = opts.n > 0 ? opts.n : 128;
 	const double re = opts.re > 0 ? opts.re : 100.0;

@@ -19,7 +19,12 @@
 using namespace wb::fluid;
 namespace ic = wb::fluid_cases::ibm;
 
-WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100 (immersed); --n D/dx, --confined 1 for Schaefer-Turek 2D-2")
+WB_FLUID_CASE(runCylinder, "cylinder", "2D cylinder at Re 100, immersed (--n D/dx, default 24)",
+              wb::fluid_cases::join({{{"confined", "0|1", "1: the Schaefer-Turek 2D-2 channel (default 0)"},
+                                      {"t-end", "T", "end time in D/U (default 120; confined 8)"},
+                                      {"length", "X", "box length in D, unconfined (default 25)"},
+                                      {"height", "Y", "box height in D, unconfined (default 20)"}},
+                                     ic::bodyOptions(), wb::fluid_cases::numerics::options()}))
 {
 	const bool confined = opts.extraInt("confined", 0) != 0;
 	const int n = opts.n > 0 ? opts.n : 24;

@@ -37,7 +37,19 @@ btVector3 boxInChords(const wb::fluid_cases::FluidCaseOptions& opts)
 }  // namespace
 
 WB_FLUID_CASE(runFallingPlate, "falling-plate",
-              "a 2D plate falling freely through still fluid via the Bullet coupling (implicit); --coupling explicit diverges")
+              "a 2D plate falling freely through still fluid via the Bullet coupling (--n cells per chord, default 24)",
+              {{"chord", "L", "chord [m] (default 1)"},
+               {"thickness", "H", "thickness in chords (default 0.125)"},
+               {"density-ratio", "R", "plate density / fluid density (default 2.7)"},
+               {"viscosity", "NU", "kinematic viscosity [m^2/s] (default 1.5e-3)"},
+               {"gravity", "G", "gravity [m/s^2] (default 9.81)"},
+               {"theta0", "DEG", "initial tilt [deg], in (-90, 90) (default 11.5)"},
+               {"t-end", "T", "end time [s] (default 20)"},
+               {"box", "X,Y", "the moving fluid box in chords (default 8,12)"},
+               {"fft", "measure|estimate", "FFTW planning (default measure)"},
+               {"coupling", "implicit|explicit", "fluid-body coupling (default implicit; explicit diverges here)"},
+               {"tolerance", "TOL", "implicit coupling tolerance, > 0 (default 1e-4)"},
+               {"retraction", "R", "edge retraction of the markers in cells (default 0.3)"}})
 {
 	const double kPi = 3.14159265358979323846;
 	const double l = ic::positiveOption(opts, "chord", 1.0);

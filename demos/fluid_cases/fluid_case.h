@@ -1,7 +1,8 @@
 // wb_fluid case registry: each demos/fluid_cases/<case>.cpp registers itself with WB_FLUID_CASE
 // and is linked straight into wb_fluid (demos/CMakeLists.txt).
 //
-//   WB_FLUID_CASE(runCavity, "cavity", "lid-driven cavity; --re, --n, --steps")
+//   WB_FLUID_CASE(runCavity, "cavity", "lid-driven cavity",
+//                 join({numerics::options(), {{"tol", "T", "steady-state tolerance (default 1e-6)"}}}))
 //   {
 //       ... opts.n, opts.extraDouble("omega-star", 0.4) ...
 //       result.set("cells", double(cells)); result.set("steps", double(steps));
@@ -9,22 +10,30 @@
 //       result.set("cd_mean", cd);
 //   }
 //
-// wb_fluid parses the common options, sets the OpenMP thread count, creates --out DIR, runs the
-// case and writes DIR/summary.json atomically: the case's figures plus "case", "threads" and
-// "ns_per_cell_step" = 1e9 * wall_seconds / (cells * steps) (computed by the driver when the
-// case set cells, steps and wall_seconds). Errors thrown by a case are printed and exit with 1.
+// wb_fluid gives every case a CLI11 subcommand with the common options and the case's own ones
+// (an option the case does not declare is refused), parses the common options, sets the OpenMP
+// thread count, creates --out DIR, runs the case and writes DIR/summary.json atomically: the
+// case's figures plus "case", "threads" and "ns_per_cell_step" = 1e9 * wall_seconds / (cells *
+// steps) (computed by the driver when the case set cells, steps and wall_seconds). A bad value
+// found by the case (wb::InputError, wb::fluid::InputError) exits with 2 and removes the folder
+// the run created; a failed run (solver guard, I/O) exits with 1.
 #ifndef WINDBORNE_DEMOS_FLUID_CASE_H
 #define WINDBORNE_DEMOS_FLUID_CASE_H
 
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <initializer_list>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "cli.h"
+#include "windborne/fluid/errors.h"
 
 namespace wb::fluid_cases {
 
@@ -37,17 +46,8 @@ inline bool positiveList(const std::string& text, std::vector<double>& out, std:
 	std::string item;
 	while (std::getline(ss, item, ','))
 	{
-		std::size_t used = 0;
 		double v = 0.0;
-		try
-		{
-			v = std::stod(item, &used);
-		}
-		catch (const std::exception&)
-		{
-			used = 0;
-		}
-		if (used != item.size() || !(v > 0.0) || !std::isfinite(v))
+		if (!wb::readFiniteNumber(item, v) || !(v > 0.0))
 		{
 			bad = item;
 			return false;
@@ -57,8 +57,29 @@ inline bool positiveList(const std::string& text, std::vector<double>& out, std:
 	return true;
 }
 
+// One option of a case, as --help lists it: --name METAVAR, then what it is with its unit and
+// default ("steady-state tolerance on max |du/dt| [1/s] (default 1e-6)").
+struct CaseOption
+{
+	std::string name;     // without the dashes
+	std::string metavar;  // the value in --help ("T")
+	std::string help;
+};
+using CaseOptionList = std::vector<CaseOption>;
+
+// the options of several lists, in order (a case's own and the shared sets it uses)
+inline CaseOptionList join(std::initializer_list<CaseOptionList> lists)
+{
+	CaseOptionList all;
+	for (const CaseOptionList& l : lists)
+		all.insert(all.end(), l.begin(), l.end());
+	return all;
+}
+
 // Common options of every case (0 / negative = "not given": the case picks its default) plus the
-// case-specific "--key value" options (e.g. extra["dim"] = "3", extra["omega-star"] = "0.4").
+// case's own options as given on the command line (e.g. extra["dim"] = "3"). Only options the
+// case declares reach `extra` (wb_fluid refuses the others); reading an option the case did not
+// declare is a programming error (std::logic_error) once `declared` is set.
 struct FluidCaseOptions
 {
 	int n = 0;            // --n N: cells along the reference length
@@ -68,41 +89,39 @@ struct FluidCaseOptions
 	int threads = 1;      // --threads T (already applied with omp_set_num_threads)
 	std::string out;      // --out DIR (created by the driver)
 	std::map<std::string, std::string> extra;
+	const CaseOptionList* declared = nullptr;  // the case's options (set by wb_fluid)
 
-	bool has(const std::string& key) const { return extra.count(key) != 0; }
+	bool has(const std::string& key) const
+	{
+		requireDeclared(key);
+		return extra.count(key) != 0;
+	}
 	std::string extraString(const std::string& key, const std::string& fallback) const
 	{
+		requireDeclared(key);
 		auto it = extra.find(key);
 		return it == extra.end() ? fallback : it->second;
 	}
-	// throws std::invalid_argument naming the option when the value is not a number
+	// a finite decimal number (wb::parseNumber); throws an InputError naming the option
 	double extraDouble(const std::string& key, double fallback) const
 	{
+		requireDeclared(key);
+		auto it = extra.find(key);
+		return it == extra.end() ? fallback : wb::parseNumber(key, it->second);
+	}
+	// a base-10 integer (wb::parseInteger) that fits an int; throws an InputError naming the option
+	int extraInt(const std::string& key, int fallback) const
+	{
+		requireDeclared(key);
 		auto it = extra.find(key);
 		if (it == extra.end())
 			return fallback;
-		std::size_t used = 0;
-		double v = 0.0;
-		try
-		{
-			v = std::stod(it->second, &used);
-		}
-		catch (const std::exception&)
-		{
-			used = 0;
-		}
-		if (used != it->second.size() || !std::isfinite(v))
-			throw std::invalid_argument("--" + key + " = '" + it->second + "' is not a finite number");
-		return v;
-	}
-	int extraInt(const std::string& key, int fallback) const
-	{
-		double v = extraDouble(key, fallback);
-		if (v != std::floor(v))
-			throw std::invalid_argument("--" + key + " = '" + extraString(key, "") + "' is not an integer");
+		const long v = wb::parseInteger(key, it->second);
+		if (v < long(std::numeric_limits<int>::min()) || v > long(std::numeric_limits<int>::max()))
+			throw wb::fluid::InputError("--" + key + " = '" + it->second + "' is not an integer of at most 10 digits");
 		return int(v);
 	}
-	// one of `allowed`; throws std::invalid_argument naming the option, the value and the choices
+	// one of `allowed`; throws an InputError naming the option, the value and the choices
 	std::string extraChoice(const std::string& key, const std::string& fallback,
 	                        const std::vector<std::string>& allowed) const
 	{
@@ -114,9 +133,20 @@ struct FluidCaseOptions
 				return v;
 			list += (list.empty() ? "" : ", ") + a;
 		}
-		throw std::invalid_argument("--" + key + " = '" + v + "' is out of range: must be one of " + list);
+		throw wb::fluid::InputError("--" + key + " = '" + v + "' is out of range: must be one of " + list);
 	}
 	std::string path(const std::string& file) const { return out + "/" + file; }
+
+private:
+	void requireDeclared(const std::string& key) const
+	{
+		if (!declared)
+			return;
+		for (const CaseOption& o : *declared)
+			if (o.name == key)
+				return;
+		throw std::logic_error("internal: the case reads --" + key + " but does not declare it");
+	}
 };
 
 // The figures of summary.json, in insertion order. Numbers are written with %.17g; non-finite
@@ -204,6 +234,7 @@ using FluidCaseFn = std::function<void(const FluidCaseOptions& opts, FluidCaseRe
 struct FluidCase
 {
 	std::string name, help;
+	CaseOptionList options;  // the case's own options (the common ones are wb_fluid's)
 	FluidCaseFn run;
 };
 
@@ -212,18 +243,19 @@ std::map<std::string, FluidCase>& fluidCaseRegistry();
 
 struct FluidCaseRegistrar
 {
-	FluidCaseRegistrar(const char* name, const char* help, FluidCaseFn fn)
+	FluidCaseRegistrar(const char* name, const char* help, FluidCaseFn fn, CaseOptionList options)
 	{
-		fluidCaseRegistry()[name] = FluidCase{name, help, std::move(fn)};
+		fluidCaseRegistry()[name] = FluidCase{name, help, std::move(options), std::move(fn)};
 	}
 };
 
 }  // namespace wb::fluid_cases
 
-// Defines `static void fn(const FluidCaseOptions&, FluidCaseResult&)` and registers it as `name`.
-#define WB_FLUID_CASE(fn, name, help) \
+// Defines `static void fn(const FluidCaseOptions&, FluidCaseResult&)` and registers it as `name`
+// with its options (a CaseOptionList expression, the last argument).
+#define WB_FLUID_CASE(fn, name, help, ...) \
 	static void fn(const ::wb::fluid_cases::FluidCaseOptions& opts, ::wb::fluid_cases::FluidCaseResult& result); \
-	static ::wb::fluid_cases::FluidCaseRegistrar fn##_registrar(name, help, fn); \
+	static ::wb::fluid_cases::FluidCaseRegistrar fn##_registrar(name, help, fn, __VA_ARGS__); \
 	static void fn(const ::wb::fluid_cases::FluidCaseOptions& opts, ::wb::fluid_cases::FluidCaseResult& result)
 
 #endif

@@ -191,6 +191,13 @@ struct CheckpointOptions
 	std::string restart;
 };
 
+// the two options, as --help lists them
+wb::fluid_cases::CaseOptionList checkpointOptionList()
+{
+	return {{"checkpoint-every", "K", "write DIR/checkpoint.bin every K steps, >= 0 (default 0: none)"},
+	        {"restart", "FILE", "continue from a checkpoint written with the same options"}};
+}
+
 CheckpointOptions checkpointOptions(const wb::fluid_cases::FluidCaseOptions& opts)
 {
 	CheckpointOptions ck;
@@ -385,8 +392,14 @@ std::vector<double> parseList(const std::string& text)
 
 }  // namespace
 
-WB_FLUID_CASE(runForcedRotation, "forced-rotation",
-              "plate spun about its span axis; --omega-star W, --dim 2|3, --sweep 1 for the coefficient table")
+WB_FLUID_CASE(runForcedRotation, "forced-rotation", "plate spun about its span axis at omega* = omega L / U",
+              wb::fluid_cases::join({{{"omega-star", "W", "rotation rate omega L / U (default 0.75)"},
+                                      {"sweep", "0|1", "1: run every rate of --omega-list, the coefficient table (default 0)"},
+                                      {"omega-list", "W1,W2,...", "the sweep's rates > 0 (default 0.1,0.25,...,2.5)"},
+                                      {"cycles", "C", "rotations averaged, > 0 (default 2)"},
+                                      {"transient", "C", "rotations before the averages, >= 0 (default 1)"},
+                                      {"phase-bins", "B", "phase-average bins per rotation, in [2, 360] (default 12)"}},
+                                     checkpointOptionList(), rigOptions()}))
 {
 	const bool sweep = opts.extraInt("sweep", 0) != 0;
 	if (sweep && (opts.has("checkpoint-every") || opts.has("restart")))
@@ -517,8 +530,12 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 // default) may stall and swing instead.
 // --checkpoint-every K and --restart FILE work as in forced-rotation (same options and --threads;
 // a restart with another --omega-star, --inertia, --t-end or --t-avg is refused).
-WB_FLUID_CASE(runFreeRotation, "free-rotation",
-              "plate free to spin about its fixed span axis; --inertia I*, --omega-star W0 (start), --t-end, --t-avg")
+WB_FLUID_CASE(runFreeRotation, "free-rotation", "plate free to spin about its fixed span axis",
+              wb::fluid_cases::join({{{"omega-star", "W0", "initial rate omega L / U, in [0, 10] (default 0.3)"},
+                                      {"inertia", "I", "inertia about the span axis I / (rho L^4 W), > 0 (default 0.204)"},
+                                      {"t-end", "T", "end time in L/U (default 80)"},
+                                      {"t-avg", "T", "length of the averaging window in L/U, < --t-end (default 40)"}},
+                                     checkpointOptionList(), rigOptions()}))
 {
 	const double omega0 = opts.extraDouble("omega-star", 0.3);
 	if (!(omega0 >= 0.0 && omega0 <= 10.0))

@@ -35,6 +35,24 @@ inline void tunnelBoundaries(wb::fluid::SolverDef& def, double U)
 	def.bc[1].type = BcType::Outflow;
 }
 
+// --iterations, --spacing, --kernel and --wall of the immersed-body cases, as --help lists them
+inline CaseOptionList bodyOptions()
+{
+	return {{"iterations", "K", "multidirect forcing iterations per RK stage (default 3)"},
+	        {"spacing", "S", "marker spacing in cells (default 1)"},
+	        {"kernel", "roma|peskin|hat", "regularised delta kernel (default roma)"},
+	        {"wall", "no-slip|slip", "what the body's markers impose (default no-slip; the rotating plates: slip)"},
+	        {"retraction", "R", "edge retraction of the body's markers in cells (default 0.3)"}};
+}
+
+// --les, --ti and --tl of the LES tunnel cases (plate, the rotating plates), as --help lists them
+inline CaseOptionList tunnelOptions()
+{
+	return {{"les", "vreman|wale|none", "subgrid-scale model (default vreman)"},
+	        {"ti", "I", "inflow turbulence intensity u'_rms / U, in [0, 1] (0: uniform inflow)"},
+	        {"tl", "S", "inflow turbulence integral scale in body lengths, > 0 (default 0.5)"}};
+}
+
 // --iterations, --spacing and --kernel roma|peskin|hat of the immersed-body cases
 inline wb::fluid::IbmParams ibmParamsFromOptions(const FluidCaseOptions& opts)
 {

@@ -28,7 +28,16 @@
 using namespace wb::fluid;
 namespace ic = wb::fluid_cases::ibm;
 
-WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e5 (immersed); --dim 3|2, --n L/dx")
+WB_FLUID_CASE(runPlate, "plate", "square plate normal to the flow, LES, Re >= 1e5, immersed (--n L/dx)",
+              wb::fluid_cases::join({{{"dim", "3|2", "3D plate or 2D strip (default 3)"},
+                                      {"t-end", "T", "end time in L/U (default 3D 30, 2D 40)"},
+                                      {"t-avg", "T", "start of the averages in L/U (default 3D 12, 2D 15)"},
+                                      {"length", "X", "box length in L (default 3D 12, 2D 24)"},
+                                      {"height", "Y", "box height in L (default 3D 6, 2D 20)"},
+                                      {"width", "Z", "box width in L, 3D (default 6)"},
+                                      {"thickness", "T", "plate thickness in L (default 0.0254)"},
+                                      {"kick", "A", "start-up pitch kick angle [rad] (default 0.1)"}},
+                                     ic::tunnelOptions(), ic::bodyOptions(), wb::fluid_cases::numerics::options()}))
 {
 	const int dim = opts.extraInt("dim", 3);
 	if (dim != 2 && dim != 3)

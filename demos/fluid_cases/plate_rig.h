@@ -80,6 +80,20 @@ struct PlateRig
 	double sideCoefficient() const { return ibm->loads(id).F_W.z() / (q * A); }
 };
 
+// the rig's options (box, plate, tunnel, body markers, numerics), as --help lists them
+inline CaseOptionList rigOptions()
+{
+	return join({{{"dim", "2|3", "2D strip or 3D plate (default 2)"},
+	              {"thickness", "T", "plate thickness in chords (default 0.0254)"},
+	              {"upstream", "X", "box length upstream of the axis in chords (default 2D 6, 3D 3)"},
+	              {"length", "X", "box length in chords (default 2D 20, 3D 9)"},
+	              {"height", "Y", "box height in chords (default 2D 12, 3D 6)"},
+	              {"width", "Z", "box width in chords, 3D (default 4)"},
+	              {"span", "S", "plate span in chords, 3D, <= --width (default 1; = --width: span-periodic)"},
+	              {"z-shift", "F", "plate shift along Z in cells, 3D, in [0, 1) (default 0)"}},
+	             ic::tunnelOptions(), ic::bodyOptions(), numerics::options()});
+}
+
 inline std::unique_ptr<PlateRig> makeRig(const wb::fluid_cases::FluidCaseOptions& opts, double omegaStar)
 {
 	auto rig = std::make_unique<PlateRig>();

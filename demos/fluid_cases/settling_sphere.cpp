@@ -56,7 +56,19 @@ btVector3 boxOption(const wb::fluid_cases::FluidCaseOptions& opts, const btVecto
 }  // namespace
 
 WB_FLUID_CASE(runSettlingSphere, "settling-sphere",
-              "a sphere settling in a closed box through the Bullet coupling; ten Cate et al. (2002) --case E1..E4")
+              "a sphere settling in a closed box through the Bullet coupling, ten Cate et al. (2002) (--n cells per D, default 15)",
+              {{"case", "E1|E2|E3|E4", "ten Cate et al.'s fluid (default E4)"},
+               {"diameter", "D", "sphere diameter [m] (default 0.015)"},
+               {"density-particle", "RHO", "sphere density [kg/m^3] (default 1120)"},
+               {"density-fluid", "RHO", "fluid density [kg/m^3] (default: the case's)"},
+               {"viscosity", "MU", "dynamic viscosity [Pa s] (default: the case's)"},
+               {"box", "X,Y,Z", "the closed box [m] (default 0.1,0.16,0.1)"},
+               {"release-height", "H", "initial height of the centre [m] (default 0.1275)"},
+               {"t-end", "T", "end time [s] (default 1.5)"},
+               {"fft", "measure|estimate", "FFTW planning (default measure)"},
+               {"coupling", "explicit|implicit", "fluid-body coupling (default explicit)"},
+               {"internal-fluid", "integrated|rigid", "the fluid inside the sphere (default integrated)"},
+               {"retraction", "R", "edge retraction of the markers in cells (default 0.3)"}})
 {
 	const std::string caseName = opts.extraChoice("case", "E4", {"E1", "E2", "E3", "E4"});
 	const TenCate& tc = kTenCate[caseName[1] - '1'];

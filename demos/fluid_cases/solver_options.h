@@ -17,6 +17,14 @@
 
 namespace wb::fluid_cases::numerics {
 
+// --advection, --fft and --forcing-passes, as --help lists them
+inline CaseOptionList options()
+{
+	return {{"advection", "central|quick", "convective scheme (default central; the rotating-plate cases: quick)"},
+	        {"fft", "measure|estimate", "FFTW planning: measure (default, fastest plans) or estimate (the same plans every run)"},
+	        {"forcing-passes", "N", "forcing-projection passes per RK stage, 1..5 (default 1)"}};
+}
+
 // sets def.advection, def.fft_measure and def.forcing_passes from --advection (default
 // defaultAdvection, "central" or "quick"), --fft and --forcing-passes (the range is checked by the
 // Solver)

@@ -37,8 +37,14 @@ SolverDef tgvDef(int dim, int n, double re, int threads)
 }  // namespace
 
 WB_FLUID_CASE(runTaylorGreen, "taylor-green",
-	"Taylor-Green vortex; --dim 2|3, --n N (64), --re RE (2D 100, 3D 1600), --t-end T (2D 1, 3D 20), "
-	"--steps K, --dt DT, --cfl C, --sample-every S (3D, 1), --implicit 1, --advection central|quick, --vtk 1")
+	"Taylor-Green vortex (--n default 64, --re default 2D 100, 3D 1600)",
+	wb::fluid_cases::join({{{"dim", "2|3", "2D decaying vortex or the 3D Brachet case (default 2)"},
+	                        {"t-end", "T", "end time without --steps (default 2D 1, 3D 20)"},
+	                        {"cfl", "C", "CFL number of the adaptive step (default 0.5)"},
+	                        {"sample-every", "S", "3D: energy sample every S steps, >= 1 (default 1)"},
+	                        {"implicit", "0|1", "1: Crank-Nicolson viscosity (default 0)"},
+	                        {"vtk", "0|1", "1: also write the final field as VTK (default 0)"}},
+	                       numerics::options()}))
 {
 	const int dim = opts.extraInt("dim", 2);
 	if (dim != 2 && dim != 3)

@@ -91,6 +91,8 @@ TEST(FluidCli, TaylorGreen2dSummary)
 	EXPECT_GT(jsonNumber(js, "error_l2"), 0.0);
 	EXPECT_NE(js.find("\"case\": \"taylor-green\""), std::string::npos);
 	EXPECT_NE(js.find("\"advection\": \"central\""), std::string::npos) << js;  // the solver's default
+	EXPECT_NE(js.find("\"command_line\": \"" + std::string(WB_BIN_DIR) + "/wb_fluid taylor-green --n 16"), std::string::npos) << js;
+	EXPECT_NE(js.find("\"version\": \""), std::string::npos) << js;
 }
 
 TEST(FluidCli, TaylorGreen3dEnergyHistory)
@@ -133,7 +135,7 @@ TEST(FluidCli, BadInputIsAClearError)
 	TempDir dir("wb_fluid_bad");
 	auto r = runTool("wb_fluid", {"cavity", "--n", "1", "--out", dir.path()}, dir);
 	EXPECT_EQ(r.exitCode, 2);
-	EXPECT_NE(r.err.find("--n = 1 is out of range: must be an integer in [2, 100000]"), std::string::npos) << r.err;
+	EXPECT_NE(r.err.find("--n = 1 is out of range: must be in [2, 100000]"), std::string::npos) << r.err;
 	r = runTool("wb_fluid", {"no-such-case", "--out", dir.path()}, dir);
 	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("unknown case 'no-such-case'"), std::string::npos) << r.err;
@@ -154,6 +156,75 @@ TEST(FluidCli, BadInputIsAClearError)
 	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("--omega-list entry 'x' is out of range: must be a number > 0"), std::string::npos) << r.err;
 	EXPECT_TRUE(dir.entries().empty() || readText(dir.file("summary.json")).empty());
+}
+
+// every case is a subcommand: an option it does not take is refused before anything runs or is
+// created, and --help prints the case's own options without running it
+TEST(FluidCli, MisspeltOptionIsRefusedBeforeAnythingRuns)
+{
+	TempDir dir("wb_fluid_misspelt");
+	auto r = runTool("wb_fluid", {"taylor-green", "--omgea-star", "0.4", "--out", dir.file("out")}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("unknown option --omgea-star: known options are --n, --re, --dt, --steps, --threads, --out, --dim"),
+		std::string::npos) << r.err;
+	EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+	// an option of another case is unknown here too
+	r = runTool("wb_fluid", {"cavity", "--omega-star", "0.4", "--out", dir.file("out")}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("unknown option --omega-star"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {"cavity", "--tol"}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("option --tol needs a value (T)"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {"cavity", "--tol", "1", "--tol", "2", "--out", dir.file("out")}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("option --tol is given more than once"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {"cavity", "extra", "--out", dir.file("out")}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("argument 'extra' is not an option"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("no case given: the first argument must be one of cavity, cylinder"), std::string::npos) << r.err;
+	EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+}
+
+TEST(FluidCli, HelpPrintsTheCaseOptionsAndRunsNothing)
+{
+	TempDir dir("wb_fluid_help");
+	auto r = runTool("wb_fluid", {"taylor-green", "--n", "16", "--out", dir.file("out"), "--help"}, dir);
+	EXPECT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_NE(r.out.find("Usage: wb_fluid taylor-green"), std::string::npos) << r.out;
+	EXPECT_NE(r.out.find("--sample-every S"), std::string::npos) << r.out;
+	EXPECT_NE(r.out.find("--threads T"), std::string::npos) << r.out;
+	EXPECT_EQ(r.out.find("--omega-star"), std::string::npos) << r.out;  // forced-rotation's, not this case's
+	EXPECT_FALSE(std::filesystem::exists(dir.file("out")));
+	// --help acts as soon as it is read, before a bad value is checked
+	r = runTool("wb_fluid", {"forced-rotation", "--n", "1", "--help"}, dir);
+	EXPECT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_NE(r.out.find("--omega-star W"), std::string::npos) << r.out;
+	r = runTool("wb_fluid", {"--help"}, dir);
+	EXPECT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_NE(r.out.find("settling-sphere"), std::string::npos) << r.out;
+	r = runTool("wb_fluid", {"--list"}, dir);
+	EXPECT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_NE(r.out.find("\ntaylor-green\n"), std::string::npos) << r.out;
+	EXPECT_TRUE(dir.entries().empty());
+}
+
+// a value the case refuses after the folder was made leaves no folder behind
+TEST(FluidCli, RefusedRunLeavesNoFolder)
+{
+	TempDir dir("wb_fluid_refused");
+	auto r = runTool("wb_fluid", {"taylor-green", "--dim", "4", "--out", dir.file("a/b")}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--dim = 4 is out of range: must be 2 or 3"), std::string::npos) << r.err;
+	r = runTool("wb_fluid", {"cavity", "--n", "8", "--tol", "1e999", "--out", dir.file("a/b")}, dir);
+	EXPECT_EQ(r.exitCode, 2);
+	EXPECT_NE(r.err.find("--tol = '1e999' is not a finite number"), std::string::npos) << r.err;
+	EXPECT_FALSE(std::filesystem::exists(dir.file("a")));
+	// 0 threads is every processor, as in wb_flight; the summary says how many ran
+	r = runTool("wb_fluid", {"taylor-green", "--n", "8", "--steps", "1", "--threads", "0", "--out", dir.file("t")}, dir);
+	ASSERT_EQ(r.exitCode, 0) << r.err;
+	EXPECT_GE(jsonNumber(readText(dir.file("t/summary.json")), "threads"), 1.0);
 }
 
 // a box size that is not a whole number of cells is refused by name, in every tunnel case, instead
