@@ -29,7 +29,7 @@ if(WB_DEMO_TESTS AND WB_BUILD_DEMOS)
   target_compile_definitions(demo_tests PRIVATE WB_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                 WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # the tests run these tools as a user would
-  foreach(tool wb_flight wb_sweep wb_scene wb_fluid wb_seedfigs)
+  foreach(tool wb_flight wb_sweep wb_scene wb_fluid wb_seedfigs wb_plotcsv)
     if(TARGET ${tool})
       add_dependencies(demo_tests ${tool})
     endif()

@@ -661,7 +661,9 @@ TEST(FluidCli, ForcedRotationRestartIsBitForBit)
 		EXPECT_EQ(jsonNumber(jsA, key), jsonNumber(jsB, key)) << key;
 	EXPECT_EQ(jsonArray(jsA, "cm_per_rotation"), jsonArray(jsB, "cm_per_rotation"));
 	EXPECT_EQ(jsonArray(jsA, "cm_per_rotation").size(), 3u);  // --cycles 3
-	r = runTool("wb_fluid", with({"--omega-star", "2.4", "--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("c")}), dir);
+	std::vector<std::string> other = with({"--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("c")});
+	*std::find(other.begin(), other.end(), "2.5") = "2.4";  // --omega-star 2.4 (an option is given once)
+	r = runTool("wb_fluid", other, dir);
 	EXPECT_EQ(r.exitCode, 2);
 	EXPECT_NE(r.err.find("was written with --omega-star 2.5, this run has 2.4"), std::string::npos) << r.err;
 	r = runTool("wb_fluid", with({"--sweep", "1", "--restart", dir.file("a/checkpoint.bin"), "--out", dir.file("c")}), dir);
