@@ -27,7 +27,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -36,7 +35,10 @@
 #include <omp.h>
 #endif
 
+#include "cli.h"
+#include "cli11_app.h"
 #include "process_clock.h"
+#include "provenance.h"
 #include "scene.h"
 #include "windborne/errors.h"
 
@@ -218,36 +220,28 @@ void BM_StepAeroQs2(benchmark::State& state)
 	state.SetItemsProcessed(state.iterations() * std::int64_t(gPlates));
 }
 
-long intArg(const char* name, const char* text, long lo, long hi)
+// our options (CLI11); the --benchmark_* ones go to Google Benchmark
+int run(int argc, char** argv)
 {
-	char* end = nullptr;
-	const long v = std::strtol(text, &end, 10);
-	if (!end || *end != '\0' || v < lo || v > hi)
-		throw InputError(std::string(name) + " = '" + text + "' is out of range: must be an integer in [" + std::to_string(lo) +
-		                 ", " + std::to_string(hi) + "]");
-	return v;
-}
-
-}  // namespace
-
-int main(int argc, char** argv)
-{
-	try
+	long plates = gPlates, steps = gSteps, reps = gReps, threadsOpt = 1;
+	std::vector<char*> ours{argv[0]}, rest{argv[0]};
+	for (int i = 1; i < argc; ++i)
+		(std::string(argv[i]).rfind("--benchmark_", 0) == 0 ? rest : ours).push_back(argv[i]);
+	CLI::App app("bench_aero: QS2 aerodynamics on many plates against bare Bullet stepping.", "bench_aero");
+	wb::setupToolApp(app, std::string("bench_aero ") + wb::windborneVersion());
+	app.footer("Google Benchmark's --benchmark_* options are passed on.");
+	wb::Cli11Options o(app);
+	o.integer({"plates", "", "N", "", "plates of the scene"}, plates, 1, 100000);
+	o.integer({"steps", "", "K", "", "timed steps per repetition"}, steps, 1, 100000);
+	o.integer({"reps", "", "R", "", "repetitions (bare and aero alternating)"}, reps, 1, 100000);
+	o.integer({"threads", "", "T", "", "OpenMP threads"}, threadsOpt, 1, 256);
+	if (!wb::parseToolCommandLine(app, int(ours.size()), ours.data(), std::cout))
+		return 0;
+	gPlates = int(plates);
+	gSteps = int(steps);
+	gReps = int(reps);
+	int threads = int(threadsOpt);
 	{
-		// our options first; the rest goes to Google Benchmark
-		int threads = 1;
-		std::vector<char*> rest{argv[0]};
-		for (int i = 1; i < argc; ++i)
-		{
-			const std::string a = argv[i];
-			if ((a == "--plates" || a == "--steps" || a == "--reps" || a == "--threads") && i + 1 < argc)
-			{
-				const long v = intArg(a.c_str(), argv[++i], 1, a == "--threads" ? 256 : 100000);
-				(a == "--plates" ? gPlates : a == "--steps" ? gSteps : a == "--reps" ? gReps : threads) = int(v);
-			}
-			else
-				rest.push_back(argv[i]);
-		}
 #ifdef _OPENMP
 		omp_set_num_threads(threads);
 		threads = omp_get_max_threads();
@@ -315,9 +309,11 @@ int main(int argc, char** argv)
 		std::printf("aero_overhead_ratio=%.3f\n", median(aeroCpu) / median(bareCpu));
 		return 0;
 	}
-	catch (const std::exception& e)
-	{
-		std::fprintf(stderr, "bench_aero: %s\n", e.what());
-		return 2;
-	}
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	return wb::runToolMain("bench_aero", run, argc, argv);
 }

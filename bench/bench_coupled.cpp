@@ -22,12 +22,17 @@
 // CPU-time efficiency (CPU 1 thread / CPU 2 threads) and the speed-up a core per thread would give
 // (CPU 1 thread / CPU of the master thread on 2 threads) beside it. Like wb_fluid the bench runs
 // with OMP_WAIT_POLICY=PASSIVE unless it is set.
+#include "cli.h"
+#include "cli11_app.h"
+#include "provenance.h"
 #include "rig_timing.h"
+#include "windborne/errors.h"
 
 #include "flight.h"
 
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -91,42 +96,26 @@ CoupledRun timeCoupled(int n, int threads, double hold, int steps, int block, co
 	return out;
 }
 
-}  // namespace
-
-int main(int argc, char** argv)
+int run(int argc, char** argv)
 {
-	wb::reexecWithPassiveOpenMpWait(argv);  // as wb_fluid: idle threads sleep instead of spinning
 	std::setvbuf(stdout, nullptr, _IOLBF, 0);
-	int n = 12, steps = 100, block = 20;
+	long nOpt = 12, stepsOpt = 100, blockOpt = 20;
 	double hold = 0.05;
 	std::string fft = "measure";
-	for (int a = 1; a < argc; ++a)
-	{
-		const std::string arg = argv[a];
-		if (arg == "--n" && a + 1 < argc)
-			n = std::atoi(argv[++a]);
-		else if (arg == "--hold" && a + 1 < argc)
-			hold = std::atof(argv[++a]);
-		else if (arg == "--steps" && a + 1 < argc)
-			steps = std::atoi(argv[++a]);
-		else if (arg == "--block" && a + 1 < argc)
-			block = std::atoi(argv[++a]);
-		else if (arg == "--fft" && a + 1 < argc)
-			fft = argv[++a];
-		else
-		{
-			std::fprintf(stderr, "usage: bench_coupled [--n N] [--hold S] [--steps K] [--block B] [--fft measure|estimate]\n");
-			return 2;
-		}
-	}
-	if (n < 4 || !(hold >= 0.0 && hold <= 1.0) || block < 1 || steps < block || (fft != "measure" && fft != "estimate"))
-	{
-		std::fprintf(stderr,
-			"--n = %d must be >= 4, --hold = %g s in [0, 1] s, --block = %d >= 1, --steps = %d >= --block, --fft = %s "
-			"measure or estimate\n",
-			n, hold, block, steps, fft.c_str());
-		return 2;
-	}
+	CLI::App app("bench_coupled: the coupled flight's step against wb_fluid's rig on the same grid.", "bench_coupled");
+	wb::setupToolApp(app, std::string("bench_coupled ") + wb::windborneVersion());
+	wb::Cli11Options o(app);
+	o.integer({"n", "", "N", "", "cells per chord"}, nOpt, 4, 1000);
+	o.number({"hold", "", "S", "s", "hold before the release"}, hold, wb::Range::closed(0.0, 1.0));
+	o.integer({"steps", "", "K", "", "flight steps after the release, >= --block"}, stepsOpt, 1, 1000000);
+	o.integer({"block", "", "B", "", "steps per timed block"}, blockOpt, 1, 1000000);
+	o.choice({"fft", "", "PLAN", "", "FFTW planning"}, fft, {"measure", "estimate"});
+	if (!wb::parseToolCommandLine(app, argc, argv, std::cout))
+		return 0;
+	if (stepsOpt < blockOpt)
+		throw wb::InputError("--steps = " + std::to_string(stepsOpt) + " is out of range: must be >= --block = " +
+		                     std::to_string(blockOpt));
+	const int n = int(nOpt), steps = int(stepsOpt), block = int(blockOpt);
 	std::printf("bench_coupled: the reference flight (alpha0 30 deg, 20 m/s) in a 9 L x 6 L x 4 L box at L/%d, FFTW %s,\n"
 	            "  %g s hold, then %d steps timed in blocks of %d, a rig block after each\n",
 		n, fft.c_str(), hold, steps, block);
@@ -180,4 +169,12 @@ int main(int argc, char** argv)
 	std::printf("rig_over_bare_ratio=%.3f\n", rigBare);
 	std::printf("openmp_speedup=%.3f\n", speedup);
 	return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	wb::reexecWithPassiveOpenMpWait(argv);  // as wb_fluid: idle threads sleep instead of spinning
+	return wb::runToolMain("bench_coupled", run, argc, argv);
 }

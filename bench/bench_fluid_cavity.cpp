@@ -27,12 +27,16 @@
 #include "windborne/fluid/solver.h"
 
 #include "atomic_file.h"
+#include "cli.h"
+#include "cli11_app.h"
+#include "provenance.h"
 #include "ghia1982.h"
 #include "process_clock.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <cstdlib>
 #include <dirent.h>
 #include <fstream>
@@ -382,71 +386,36 @@ std::string sourceDir()
 	return slash == std::string::npos ? "." : f.substr(0, slash);
 }
 
-}  // namespace
-
-int main(int argc, char** argv)
+int run(int argc, char** argv)
 {
 	std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress is visible when piped to a file
-	int n = 256, steadyN = 128, threads = 1;
+	long nOpt = 256, steadyNOpt = 128, threadsOpt = 1, steps = 200;
 	double re = 100.0, dt = 0.002, steadyTime = 60.0;  // t = 60: icoFoam is still changing by 6e-5 per time unit at t = 20 (128^2)
-	long steps = 200;
-	bool steady = true, foam = true, timing = true;
+	bool noSteady = false, noFoam = false, noTiming = false;
 	std::string foamU;  // --foam-u: post-process this icoFoam U file instead of running the steady icoFoam case
 	std::string viscous = "both";
 	std::string caseDir = sourceDir() + "/openfoam/cavity256", out;
-	for (int a = 1; a < argc; ++a)
-	{
-		const std::string arg = argv[a];
-		auto next = [&]() -> std::string
-		{
-			if (a + 1 >= argc)
-				throw std::invalid_argument(arg + " needs a value");
-			return argv[++a];
-		};
-		if (arg == "--n")
-			n = std::stoi(next());
-		else if (arg == "--re")
-			re = std::stod(next());
-		else if (arg == "--dt")
-			dt = std::stod(next());
-		else if (arg == "--steps")
-			steps = std::stol(next());
-		else if (arg == "--steady-n")
-			steadyN = std::stoi(next());
-		else if (arg == "--steady-time")
-			steadyTime = std::stod(next());
-		else if (arg == "--no-steady")
-			steady = false;
-		else if (arg == "--no-timing")
-			timing = false;
-		else if (arg == "--foam-u")
-			foamU = next();
-		else if (arg == "--no-openfoam")
-			foam = false;
-		else if (arg == "--viscous")
-			viscous = next();
-		else if (arg == "--threads")
-			threads = std::stoi(next());
-		else if (arg == "--case-dir")
-			caseDir = next();
-		else if (arg == "--out")
-			out = next();
-		else
-		{
-			std::fprintf(stderr, "unknown option %s (see the header of bench/bench_fluid_cavity.cpp)\n", arg.c_str());
-			return 2;
-		}
-	}
-	if (n < 8 || steadyN < 8 || !(re > 0) || !(dt > 0) || steps < 1 || !(steadyTime > 1.0) || threads < 1)
-	{
-		std::fprintf(stderr, "bad option: need n, steady-n >= 8, re > 0, dt > 0, steps >= 1, steady-time > 1, threads >= 1\n");
-		return 2;
-	}
-	if (viscous != "both" && viscous != "explicit" && viscous != "implicit")
-	{
-		std::fprintf(stderr, "--viscous = %s must be both, explicit or implicit\n", viscous.c_str());
-		return 2;
-	}
+	CLI::App app("bench_fluid_cavity: the lid-driven cavity against icoFoam, time and accuracy.", "bench_fluid_cavity");
+	wb::setupToolApp(app, std::string("bench_fluid_cavity ") + wb::windborneVersion());
+	wb::Cli11Options o(app);
+	o.integer({"n", "", "N", "", "cells per side of the timed run"}, nOpt, 8, 4096);
+	o.number({"re", "", "RE", "", "Reynolds number"}, re, wb::Range::positive());
+	o.number({"dt", "", "DT", "s", "time step of the timed run"}, dt, wb::Range::positive());
+	o.integer({"steps", "", "K", "", "steps of the timed run"}, steps, 1, 100000000);
+	o.integer({"steady-n", "", "N", "", "cells per side of the accuracy run"}, steadyNOpt, 8, 4096);
+	o.number({"steady-time", "", "T", "s", "end time of the accuracy run"}, steadyTime, wb::Range::above(1.0));
+	o.flag({"no-steady", "", "", "", "skip the accuracy run"}, noSteady);
+	o.flag({"no-openfoam", "", "", "", "skip icoFoam"}, noFoam);
+	o.flag({"no-timing", "", "", "", "skip the timing"}, noTiming);
+	o.text({"foam-u", "", "FILE", "", "post-process this icoFoam U file instead of running the steady icoFoam case"}, foamU);
+	o.choice({"viscous", "", "TERM", "", "viscous term of our runs"}, viscous, {"both", "explicit", "implicit"});
+	o.integer({"threads", "", "T", "", "OpenMP threads of our runs"}, threadsOpt, 1, 1024);
+	o.text({"case-dir", "", "DIR", "", "the icoFoam case"}, caseDir);
+	o.text({"out", "", "DIR", "", "folder for the accuracy run's fields"}, out);
+	if (!wb::parseToolCommandLine(app, argc, argv, std::cout))
+		return 0;
+	const int n = int(nOpt), steadyN = int(steadyNOpt), threads = int(threadsOpt);
+	const bool steady = !noSteady, foam = !noFoam, timing = !noTiming;
 	const bool implicitSteady = viscous != "explicit";
 	const bool foamThere = foam && haveOpenFoam();
 	if (foam && !foamThere)
@@ -559,4 +528,11 @@ int main(int argc, char** argv)
 		}
 	}
 	return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	return wb::runToolMain("bench_fluid_cavity", run, argc, argv);
 }

@@ -20,45 +20,37 @@
 // 1 = no parallel overhead) and the speed-up a core per thread would give, CPU 1 thread / CPU of
 // the master thread on 2 threads (the master runs every serial part, and with the passive wait a
 // thread waiting at a barrier uses no CPU), which a shared machine still measures.
+#include "cli.h"
+#include "cli11_app.h"
+#include "provenance.h"
 #include "rig_timing.h"
 
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <string>
 
 using wb::bench::Block;
 using wb::bench::RigBarePair;
 using wb::bench::timeRigAndBare;
 
-int main(int argc, char** argv)
+namespace {
+
+int run(int argc, char** argv)
 {
-	wb::reexecWithPassiveOpenMpWait(argv);  // as wb_fluid: idle threads sleep instead of spinning
 	std::setvbuf(stdout, nullptr, _IOLBF, 0);
-	int n = 12, steps = 5, repeats = 3;
+	long nOpt = 12, stepsOpt = 5, repeatsOpt = 3;
 	std::string fft = "measure";
-	for (int a = 1; a < argc; ++a)
-	{
-		const std::string arg = argv[a];
-		if (arg == "--n" && a + 1 < argc)
-			n = std::atoi(argv[++a]);
-		else if (arg == "--steps" && a + 1 < argc)
-			steps = std::atoi(argv[++a]);
-		else if (arg == "--repeats" && a + 1 < argc)
-			repeats = std::atoi(argv[++a]);
-		else if (arg == "--fft" && a + 1 < argc)
-			fft = argv[++a];
-		else
-		{
-			std::fprintf(stderr, "usage: bench_fluid_rig [--n N] [--steps K] [--repeats R] [--fft measure|estimate]\n");
-			return 2;
-		}
-	}
-	if (n < 4 || steps < 1 || repeats < 1 || (fft != "measure" && fft != "estimate"))
-	{
-		std::fprintf(stderr, "--n = %d must be >= 4, --steps = %d and --repeats = %d >= 1, --fft = %s measure or estimate\n",
-			n, steps, repeats, fft.c_str());
-		return 2;
-	}
+	CLI::App app("bench_fluid_rig: wb_fluid's rotating-plate rig against the bare periodic solver.", "bench_fluid_rig");
+	wb::setupToolApp(app, std::string("bench_fluid_rig ") + wb::windborneVersion());
+	wb::Cli11Options o(app);
+	o.integer({"n", "", "N", "", "cells per chord"}, nOpt, 4, 1000);
+	o.integer({"steps", "", "K", "", "steps per timed block"}, stepsOpt, 1, 1000000);
+	o.integer({"repeats", "", "R", "", "timed blocks (the fastest counts)"}, repeatsOpt, 1, 1000);
+	o.choice({"fft", "", "PLAN", "", "FFTW planning"}, fft, {"measure", "estimate"});
+	if (!wb::parseToolCommandLine(app, argc, argv, std::cout))
+		return 0;
+	const int n = int(nOpt), steps = int(stepsOpt), repeats = int(repeatsOpt);
 	std::printf("bench_fluid_rig: 9 L x 6 L x 4 L box at L/%d, FFTW %s, fastest of %d blocks of %d steps\n", n,
 		fft.c_str(), repeats, steps);
 	std::printf("load average before: %s (2 cores shared; other jobs inflate the wall times)\n",
@@ -90,4 +82,12 @@ int main(int argc, char** argv)
 	std::printf("rig_over_bare_ratio=%.3f\n", ratio);
 	std::printf("rig_openmp_speedup=%.3f\n", speedup);
 	return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	wb::reexecWithPassiveOpenMpWait(argv);  // as wb_fluid: idle threads sleep instead of spinning
+	return wb::runToolMain("bench_fluid_rig", run, argc, argv);
 }

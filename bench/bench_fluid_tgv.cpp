@@ -23,12 +23,16 @@
 #include "windborne/fluid/les.h"
 #include "windborne/fluid/solver.h"
 
+#include "cli.h"
+#include "cli11_app.h"
 #include "process_clock.h"
+#include "provenance.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -103,61 +107,31 @@ Timing timeSteps(int n, int threads, int steps, int repeats, SgsModel model = Sg
 	return t;
 }
 
-}  // namespace
-
-int main(int argc, char** argv)
+int run(int argc, char** argv)
 {
 	std::setvbuf(stdout, nullptr, _IOLBF, 0);  // progress is visible when piped to a file
-	int n = 128, steps = 5, repeats = 3;
-	bool full = false, timing = true;
+	long nOpt = 128, stepsOpt = 5, repeatsOpt = 3, fullThreadsOpt = 2;
+	bool full = false, noTiming = false;
 	std::string out, lesName = "none", advName = "central";
-	int fullThreads = 2;
-	for (int a = 1; a < argc; ++a)
-	{
-		const std::string arg = argv[a];
-		if (arg == "--n" && a + 1 < argc)
-			n = std::atoi(argv[++a]);
-		else if (arg == "--steps" && a + 1 < argc)
-			steps = std::atoi(argv[++a]);
-		else if (arg == "--repeats" && a + 1 < argc)
-			repeats = std::atoi(argv[++a]);
-		else if (arg == "--full")
-			full = true;
-		else if (arg == "--out" && a + 1 < argc)
-			out = argv[++a];
-		else if (arg == "--les" && a + 1 < argc)
-			lesName = argv[++a];
-		else if (arg == "--advection" && a + 1 < argc)
-			advName = argv[++a];
-		else if (arg == "--full-threads" && a + 1 < argc)
-			fullThreads = std::atoi(argv[++a]);
-		else if (arg == "--no-timing")
-			timing = false;
-		else
-		{
-			std::fprintf(stderr, "usage: bench_fluid_tgv [--n N] [--steps K] [--repeats R] [--full] [--out DIR]\n"
-				"       [--les none|vreman|wale] [--advection central|quick] [--full-threads T] [--no-timing]\n");
-			return 2;
-		}
-	}
-	if (advName != "central" && advName != "quick")
-	{
-		std::fprintf(stderr, "--advection = %s must be central or quick\n", advName.c_str());
-		return 2;
-	}
+	CLI::App app("bench_fluid_tgv: the 3D Taylor-Green step, timed, against published figures.", "bench_fluid_tgv");
+	wb::setupToolApp(app, std::string("bench_fluid_tgv ") + wb::windborneVersion());
+	wb::Cli11Options o(app);
+	o.integer({"n", "", "N", "", "cells per side"}, nOpt, 8, 1024);
+	o.integer({"steps", "", "K", "", "steps per timed block"}, stepsOpt, 1, 1000000);
+	o.integer({"repeats", "", "R", "", "timed blocks (the fastest counts)"}, repeatsOpt, 1, 1000);
+	o.flag({"full", "", "", "", "also run the case to t = 10 and compare its dissipation"}, full);
+	o.text({"out", "", "DIR", "", "folder for the full run's files"}, out);
+	o.choice({"les", "", "MODEL", "", "subgrid-scale model"}, lesName, {"none", "vreman", "wale"});
+	o.choice({"advection", "", "SCHEME", "", "convective scheme"}, advName, {"central", "quick"});
+	o.integer({"full-threads", "", "T", "", "threads of the full run"}, fullThreadsOpt, 1, 2);
+	o.flag({"no-timing", "", "", "", "skip the timing"}, noTiming);
+	if (!wb::parseToolCommandLine(app, argc, argv, std::cout))
+		return 0;
+	const int n = int(nOpt), steps = int(stepsOpt), repeats = int(repeatsOpt), fullThreads = int(fullThreadsOpt);
+	const bool timing = !noTiming;
 	const Advection adv = advName == "quick" ? Advection::Quick : Advection::Central;
 	LesDef les;
-	les.model = sgsModelFromName(lesName);  // InputError names the accepted models
-	if (fullThreads < 1 || fullThreads > 2)
-	{
-		std::fprintf(stderr, "--full-threads = %d must be 1 or 2\n", fullThreads);
-		return 2;
-	}
-	if (n < 8 || steps < 1 || repeats < 1)
-	{
-		std::fprintf(stderr, "--n = %d must be >= 8, --steps = %d and --repeats = %d >= 1\n", n, steps, repeats);
-		return 2;
-	}
+	les.model = sgsModelFromName(lesName);
 	const double cells = double(n) * n * n;
 	std::printf("bench_fluid_tgv: 3D Taylor-Green, Re 1600, %d^3 = %.0f cells, full RK3 step (3 FFT Poisson solves)\n", n, cells);
 	std::printf("load average before: %s (2 cores shared; other jobs inflate our times)\n", wb::loadAverage().c_str());
@@ -251,4 +225,11 @@ int main(int argc, char** argv)
 	}
 	std::printf("\nload average after: %s\n", wb::loadAverage().c_str());
 	return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	return wb::runToolMain("bench_fluid_tgv", run, argc, argv);
 }

@@ -18,7 +18,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,7 +29,10 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include "cli.h"
+#include "cli11_app.h"
 #include "process_clock.h"
+#include "provenance.h"
 #include "windborne/force_model.h"
 #include "windborne/plate.h"
 #include "windborne/wind_field.h"
@@ -151,29 +154,23 @@ double loadsOnly(ForceModel& model, int n, const WindField& wind)
 	return 1e9 * (wb::processCpuSeconds() - c0) / (double(reps) * n);
 }
 
-}  // namespace
-
-int main(int argc, char** argv)
+int runBench(int argc, char** argv)
 {
 	Args a;
-	for (int i = 1; i + 1 < argc; i += 2)
-	{
-		const int v = std::atoi(argv[i + 1]);
-		if (!std::strcmp(argv[i], "--plates")) a.plates = v;
-		else if (!std::strcmp(argv[i], "--steps")) a.steps = v;
-		else if (!std::strcmp(argv[i], "--reps")) a.reps = v;
-		else if (!std::strcmp(argv[i], "--threads")) a.threads = v;
-		else
-		{
-			std::fprintf(stderr, "unknown option %s\n", argv[i]);
-			return 2;
-		}
-	}
-	if (a.plates < 1 || a.steps < 1 || a.reps < 1 || a.threads < 1)
-	{
-		std::fprintf(stderr, "plates, steps, reps and threads must be >= 1\n");
-		return 2;
-	}
+	long plates = a.plates, steps = a.steps, reps = a.reps, threads = a.threads;
+	CLI::App app("bench_force_models: the step cost of each force model against bare Bullet.", "bench_force_models");
+	wb::setupToolApp(app, std::string("bench_force_models ") + wb::windborneVersion());
+	wb::Cli11Options o(app);
+	o.integer({"plates", "", "N", "", "plates of the scene"}, plates, 1, 100000);
+	o.integer({"steps", "", "K", "", "timed steps"}, steps, 1, 100000);
+	o.integer({"reps", "", "R", "", "repetitions"}, reps, 1, 100000);
+	o.integer({"threads", "", "T", "", "OpenMP threads"}, threads, 1, 256);
+	if (!wb::parseToolCommandLine(app, argc, argv, std::cout))
+		return 0;
+	a.plates = int(plates);
+	a.steps = int(steps);
+	a.reps = int(reps);
+	a.threads = int(threads);
 #ifdef _OPENMP
 	omp_set_num_threads(a.threads);
 #endif
@@ -203,4 +200,11 @@ int main(int argc, char** argv)
 	}
 	for (const std::string& l : lines) std::printf("%s\n", l.c_str());
 	return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv)
+{
+	return wb::runToolMain("bench_force_models", runBench, argc, argv);
 }
