@@ -14,8 +14,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(ZLIB REQUIRED)  # PNG writer in demos/common
 if(WB_BUILD_DEMOS)
-  find_package(CLI11 2.1 REQUIRED CONFIG)  # command lines of wb_flight and wb_sweep (header-only)
+  find_package(CLI11 2.1 REQUIRED CONFIG)  # command lines of the tools and benches (header-only)
   find_package(tomlplusplus 3 REQUIRED CONFIG)  # configuration files (demos/common/config_file.cpp)
+  find_package(nlohmann_json 3 REQUIRED CONFIG)  # JSON text of demos/common/json.cpp (header-only)
 endif()
 
 # FFTW3 (double + OpenMP) for the fluid solver's exact Poisson solve.

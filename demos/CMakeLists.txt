@@ -5,6 +5,8 @@ target_include_directories(windborne_demo_common PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(windborne_demo_common PUBLIC windborne::cfd ZLIB::ZLIB CLI11::CLI11)
 # toml++ is read in config_file.cpp only; no header of ours includes it
 target_link_libraries(windborne_demo_common PRIVATE tomlplusplus::tomlplusplus)
+# nlohmann/json is read in json.cpp only; json.h does not include it
+target_link_libraries(windborne_demo_common PRIVATE nlohmann_json::nlohmann_json)
 
 # The version the tools print (--version) and record in their summaries: `git describe --always
 # --dirty`, refreshed at every build (the header changes only when the text does), or the project

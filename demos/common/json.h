@@ -1,9 +1,11 @@
-// windborne demos: a small JSON value type with a writer and a reader.
+// windborne demos: a small JSON value type; nlohmann/json writes and reads the text
+// (third_party_notes/nlohmann_json.md).
 //
-// Numbers are written with round-trip precision (the shortest text that reads back to the same
-// double); NaN and infinities are refused with wb::InputError (JSON has no spelling for them and
-// the project never lets a NaN escape into an output). Object keys keep their insertion order.
-// The reader exists for tests and for tools that read summaries back; it accepts RFC 8259 JSON.
+// Numbers are written with round-trip precision: integral values below 2^53 as integers, others
+// as the shortest text that reads back to the same double. NaN and infinities are written as null
+// (JSON has no spelling for them; docs/output-formats.md). Object keys keep their insertion order.
+// Strings are escaped as nlohmann does (", \, control characters; invalid UTF-8 is replaced by
+// U+FFFD). The reader accepts RFC 8259 JSON and refuses duplicate keys.
 #ifndef WINDBORNE_DEMOS_JSON_H
 #define WINDBORNE_DEMOS_JSON_H
 
@@ -21,7 +23,7 @@ public:
 	Json() = default;                        // null
 	Json(std::nullptr_t) {}                  // null
 	Json(bool b);
-	Json(double v);                          // throws InputError if not finite
+	Json(double v);                          // null if not finite
 	Json(int v);
 	Json(long v);
 	Json(long long v);
@@ -53,7 +55,7 @@ public:
 	const std::vector<std::pair<std::string, Json>>& members() const;
 	const std::vector<Json>& elements() const;
 
-	// Builders. set() replaces an existing key; a non-finite double names the key in the error.
+	// Builders. set() replaces an existing key; a non-finite double is set as null.
 	Json& set(const std::string& key, Json value);
 	Json& set(const std::string& key, double value);
 	Json& push(Json value);
@@ -62,7 +64,6 @@ public:
 	std::string dump(int indent = 2) const;
 
 private:
-	void dumpTo(std::string& out, int indent, int level) const;
 	Type m_type = Type::Null;
 	bool m_bool = false;
 	double m_number = 0;
@@ -71,7 +72,8 @@ private:
 	std::vector<std::pair<std::string, Json>> m_members;
 };
 
-// The shortest decimal text that reads back to exactly v; throws InputError if v is not finite.
+// The shortest decimal text that reads back to exactly v ("180", "0.1", "1e+20"); "null" if v is
+// not finite.
 std::string jsonNumber(double v);
 // Quotes and escapes s (", \, control characters as \uXXXX).
 std::string jsonString(const std::string& s);

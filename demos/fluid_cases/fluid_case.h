@@ -21,7 +21,6 @@
 #define WINDBORNE_DEMOS_FLUID_CASE_H
 
 #include <cmath>
-#include <cstdio>
 #include <functional>
 #include <initializer_list>
 #include <limits>
@@ -33,6 +32,7 @@
 #include <vector>
 
 #include "cli.h"
+#include "json.h"
 #include "windborne/fluid/errors.h"
 
 namespace wb::fluid_cases {
@@ -149,84 +149,34 @@ private:
 	}
 };
 
-// The figures of summary.json, in insertion order. Numbers are written with %.17g; non-finite
-// numbers are written as null.
+// The figures of summary.json, in insertion order (wb::Json: numbers round-trip, NaN and
+// infinities are written as null, docs/output-formats.md).
 class FluidCaseResult
 {
 public:
-	void set(const std::string& key, double value) { setRaw(key, formatNumber(value)); }
+	void set(const std::string& key, double value) { m_json.set(key, value); }
 	// a JSON array of numbers, each written as set() writes one
 	void set(const std::string& key, const std::vector<double>& values)
 	{
-		std::string s = "[";
-		for (std::size_t k = 0; k < values.size(); ++k)
-			s += (k ? ", " : "") + formatNumber(values[k]);
-		setRaw(key, s + "]");
+		wb::Json a = wb::Json::array();
+		for (double v : values)
+			a.push(wb::Json(v));
+		m_json.set(key, std::move(a));
 	}
-	void set(const std::string& key, const std::string& text) { setRaw(key, quote(text)); }
-	void set(const std::string& key, const char* text) { setRaw(key, quote(text)); }
-	void setBool(const std::string& key, bool b) { setRaw(key, b ? "true" : "false"); }
-	// a raw JSON value (array or object) written verbatim
-	void setRaw(const std::string& key, const std::string& json)
-	{
-		for (auto& kv : m_items)
-			if (kv.first == key)
-			{
-				kv.second = json;
-				return;
-			}
-		m_items.emplace_back(key, json);
-	}
-	bool has(const std::string& key) const
-	{
-		for (auto& kv : m_items)
-			if (kv.first == key)
-				return true;
-		return false;
-	}
-	// value as summary.json writes numbers: %.17g (round-trips a double), null when not finite
-	static std::string formatNumber(double value)
-	{
-		char buf[64];
-		if (std::isfinite(value))
-			std::snprintf(buf, sizeof buf, "%.17g", value);
-		else
-			std::snprintf(buf, sizeof buf, "null");
-		return buf;
-	}
+	void set(const std::string& key, const std::string& text) { m_json.set(key, wb::Json(text)); }
+	void set(const std::string& key, const char* text) { m_json.set(key, wb::Json(text)); }
+	// an array or object
+	void set(const std::string& key, wb::Json value) { m_json.set(key, std::move(value)); }
+	void setBool(const std::string& key, bool b) { m_json.set(key, wb::Json(b)); }
+	bool has(const std::string& key) const { return m_json.has(key); }
 	double number(const std::string& key) const  // NaN when absent or not a number
 	{
-		for (auto& kv : m_items)
-			if (kv.first == key)
-				return std::strtod(kv.second.c_str(), nullptr);
-		return std::nan("");
+		return m_json.has(key) && m_json[key].isNumber() ? m_json[key].asNumber() : std::nan("");
 	}
-	std::string json() const
-	{
-		std::string s = "{\n";
-		for (std::size_t i = 0; i < m_items.size(); ++i)
-			s += "  " + quote(m_items[i].first) + ": " + m_items[i].second + (i + 1 < m_items.size() ? ",\n" : "\n");
-		return s + "}\n";
-	}
-	static std::string quote(const std::string& t)
-	{
-		std::string q = "\"";
-		for (char c : t)
-		{
-			if (c == '"' || c == '\\')
-				q += '\\';
-			if (c == '\n')
-			{
-				q += "\\n";
-				continue;
-			}
-			q += c;
-		}
-		return q + "\"";
-	}
+	std::string json() const { return m_json.dump(2); }
 
 private:
-	std::vector<std::pair<std::string, std::string>> m_items;
+	wb::Json m_json = wb::Json::object();
 };
 
 using FluidCaseFn = std::function<void(const FluidCaseOptions& opts, FluidCaseResult& result)>;

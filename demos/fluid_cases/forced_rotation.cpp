@@ -505,17 +505,16 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation", "plate spun about its span a
 	result.set("sweep_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * clock.wall() / cellSteps : std::nan(""));
 	result.set("cm_zero_omega_star", zero);
 	runs.back().settings.report(result);
-	std::string arr = "[";
-	const auto num = wb::fluid_cases::FluidCaseResult::formatNumber;
-	for (std::size_t k = 0; k < runs.size(); ++k)
+	wb::Json sweepRuns = wb::Json::array();
+	for (const RotationResult& r : runs)
 	{
-		const RotationResult& r = runs[k];
-		arr += std::string(k ? ", " : "") + "{\"omega_star\": " + num(r.omegaStar) + ", \"cd_mean\": " + num(r.cdMean) +
-		       ", \"cl_mean\": " + num(r.clMean) + ", \"cm_mean\": " + num(r.cmMean) + ", \"cd_rms\": " + num(r.cdRms) +
-		       ", \"cl_rms\": " + num(r.clRms) + ", \"cm_rms\": " + num(r.cmRms) + ", \"cs_mean\": " + num(r.csMean) +
-		       ", \"cs_rms\": " + num(r.csRms) + "}";
+		wb::Json run = wb::Json::object();
+		run.set("omega_star", r.omegaStar).set("cd_mean", r.cdMean).set("cl_mean", r.clMean).set("cm_mean", r.cmMean);
+		run.set("cd_rms", r.cdRms).set("cl_rms", r.clRms).set("cm_rms", r.cmRms).set("cs_mean", r.csMean);
+		run.set("cs_rms", r.csRms);
+		sweepRuns.push(run);
 	}
-	result.setRaw("sweep", arr + "]");
+	result.set("sweep", sweepRuns);
 }
 
 // wb_fluid free-rotation: the same plate, free to turn about its fixed span axis (fluid-benchmarks.md

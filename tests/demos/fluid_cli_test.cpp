@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <string>
@@ -25,7 +26,7 @@ double jsonNumber(const std::string& json, const std::string& key)
 	return std::strtod(json.c_str() + at + key.size() + 3, nullptr);
 }
 
-// the numbers of the array after "key": [ ... ] in a flat JSON object (empty when absent; a
+// the numbers of the array after "key": [ ... ] in a JSON object (elements one a line or not) (empty when absent; a
 // test failure when an entry is not a number)
 std::vector<double> jsonArray(const std::string& json, const std::string& key)
 {
@@ -34,6 +35,8 @@ std::vector<double> jsonArray(const std::string& json, const std::string& key)
 	if (at == std::string::npos)
 		return out;
 	const char* p = json.c_str() + json.find('[', at) + 1;
+	while (std::isspace(static_cast<unsigned char>(*p)))
+		++p;
 	while (*p != ']')
 	{
 		char* end = nullptr;
@@ -45,7 +48,7 @@ std::vector<double> jsonArray(const std::string& json, const std::string& key)
 		}
 		out.push_back(v);
 		p = end;
-		while (*p == ',' || *p == ' ')
+		while (*p == ',' || std::isspace(static_cast<unsigned char>(*p)))
 			++p;
 	}
 	return out;

@@ -1,4 +1,4 @@
-// Tests of demos/common/json.h: round-trip numbers, escaping, refusal of NaN/inf, the reader.
+// Tests of demos/common/json.h: round-trip numbers, escaping, NaN/inf as null, the reader.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -34,20 +34,22 @@ TEST(Json, NumbersRoundTripExactly)
 	EXPECT_EQ(jsonNumber(std::numeric_limits<double>::max()), "1.7976931348623157e+308");
 }
 
-TEST(Json, NonFiniteNumbersAreRefused)
+TEST(Json, NonFiniteNumbersAreWrittenAsNull)
 {
 	const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
-	EXPECT_THROW(jsonNumber(nan), InputError);
-	EXPECT_THROW(jsonNumber(inf), InputError);
-	EXPECT_THROW(jsonNumber(-inf), InputError);
-	EXPECT_THROW(Json{nan}, InputError);
+	EXPECT_EQ(jsonNumber(nan), "null");
+	EXPECT_EQ(jsonNumber(inf), "null");
+	EXPECT_EQ(jsonNumber(-inf), "null");
+	EXPECT_TRUE(Json{nan}.isNull());
 	Json o = Json::object();
-	try {
-		o.set("flight_time", nan);
-		FAIL() << "expected InputError";
-	} catch (const InputError& e) {
-		EXPECT_NE(std::string(e.what()).find("flight_time"), std::string::npos) << e.what();
-	}
+	o.set("flight_time", nan).set("range", -inf);
+	EXPECT_EQ(o.dump(0), "{\"flight_time\":null,\"range\":null}");
+	EXPECT_TRUE(parseJson(o.dump(2))["flight_time"].isNull());
+}
+
+TEST(Json, InvalidUtf8IsReplacedNotThrown)
+{
+	EXPECT_EQ(jsonString("a\xff"), "\"a\xef\xbf\xbd\"");  // U+FFFD
 }
 
 TEST(Json, StringsAreEscaped)
@@ -80,7 +82,7 @@ TEST(Json, DocumentRoundTrip)
 		EXPECT_EQ(back.members()[0].first, "K");
 		EXPECT_EQ(back.members()[5].first, "inner");
 	}
-	EXPECT_EQ(o.dump(0), "{\"K\":8.333196,\"landed\":true,\"impact\":null,\"mode\":\"flutter\",\"list\":[1, 2.5, \"x\"],"
+	EXPECT_EQ(o.dump(0), "{\"K\":8.333196,\"landed\":true,\"impact\":null,\"mode\":\"flutter\",\"list\":[1,2.5,\"x\"],"
 	                     "\"inner\":{\"t\":0.3333333333333333}}");
 }
 
