@@ -22,11 +22,22 @@ endif()
 option(WB_BUILD_DEMOS "Build demos/" ${WB_TOP_LEVEL})
 option(WB_BUILD_TESTS "Build tests/" ${WB_TOP_LEVEL})
 option(WB_BUILD_BENCH "Build bench/" ${WB_TOP_LEVEL})
+# libFuzzer targets (fuzz/, clang only): a separate build dir, see DEVELOPERS.md
+option(WB_FUZZ "Build the fuzz targets of fuzz/ (needs clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(WindborneDeps)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# fuzzing: every library is built with the fuzzer's coverage and the sanitizers
+if(WB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "WB_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 add_subdirectory(fluid)
 add_subdirectory(plugin)
@@ -40,4 +51,8 @@ if(WB_BUILD_TESTS)
 endif()
 if(WB_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(WB_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()

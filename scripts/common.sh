@@ -8,7 +8,9 @@ WB_JOBS="${WB_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 # Debian 12 packages the build needs (third_party_notes/ says why each one is here).
 WB_PACKAGES=(build-essential cmake pkg-config libbullet-dev libeigen3-dev
              libgtest-dev libgmock-dev libbenchmark-dev libfftw3-dev zlib1g-dev libcli11-dev
-             libtomlplusplus-dev)
+             libtomlplusplus-dev
+             nlohmann-json3-dev
+             clang libfuzzer-14-dev)
 
 wb_install_deps() {
   local missing=()

@@ -1,6 +1,6 @@
-// windborne demos: strict command-line parsing (--name VALUE options, --help), used by wb_scene,
-// wb_fluid and wb_plotcsv; and the pieces every tool shares (Range, parseNumber, requireInRange,
-// runToolMain). wb_flight and wb_sweep parse with CLI11 through cli11_app.h and option tables.
+// windborne demos: the pieces every tool shares (Range, parseNumber, requireInRange, runToolMain),
+// and CommandLine, the strict --name VALUE parser wb_scene still uses. The other tools and the
+// benches parse with CLI11 through cli11_app.h and option tables.
 //
 // Every option takes exactly one value ("--mass 3.0"); "--name=VALUE" is accepted too. Numbers
 // are parsed strictly: the whole string must be a finite decimal number ("3kg", "nan", "1e999",
