@@ -13,7 +13,7 @@
 namespace {
 
 // reads `key` with each getter in turn; each may refuse the value
-void readEveryWay(wb::ConfigTable& t, const std::string& key)
+void readEveryWay(wb::config::ConfigTable& t, const std::string& key)
 {
 	const double inf = std::numeric_limits<double>::infinity();
 	auto attempt = [](auto&& f) {
@@ -35,15 +35,15 @@ void readEveryWay(wb::ConfigTable& t, const std::string& key)
 	attempt([&] { t.numbers(key, 3, 0.0, 1.0); });
 	attempt([&] { t.describe(key); });
 	attempt([&] {
-		if (const wb::ConfigNode* sub = t.table(key))
+		if (const wb::config::ConfigNode* sub = t.table(key))
 		{
-			wb::ConfigTable inner(*sub, "[" + key + "]");
+			wb::config::ConfigTable inner(*sub, "[" + key + "]");
 			inner.finish();
 		}
 	});
 	attempt([&] {
-		for (const wb::ConfigNode* n : t.tables(key))
-			wb::ConfigTable(*n, "[[" + key + "]]").finish();
+		for (const wb::config::ConfigNode* n : t.tables(key))
+			wb::config::ConfigTable(*n, "[[" + key + "]]").finish();
 	});
 }
 
@@ -54,8 +54,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 	const std::string text(reinterpret_cast<const char*>(data), size);
 	try
 	{
-		const wb::ConfigNode root = wb::parseConfigText(text, "fuzz.toml");
-		wb::ConfigTable t(root, "top level");
+		const wb::config::ConfigNode root = wb::config::parseConfigText(text, "fuzz.toml");
+		wb::config::ConfigTable t(root, "top level");
 		for (const char* key : {"a", "b", "plate", "building", "wind", "mass", "size"})
 			readEveryWay(t, key);
 		t.finish();

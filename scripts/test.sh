@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# The full test suite: installs what is missing, builds, runs every test through ctest.
+# The full test suite: installs what is missing, builds, runs every test through ctest, then the
+# short fuzz runs (scripts/fuzz.sh).
 source "$(dirname "$0")/common.sh"
 wb_install_deps
 wb_build
 cd "$WB_BUILD"
 ctest --output-on-failure -j "$WB_JOBS" --timeout 900
+# the short fuzz runs (a clang build of fuzz/ in build/fuzz; about a minute of runs)
+"$WB_ROOT/scripts/fuzz.sh"
