@@ -173,6 +173,12 @@ int run(int argc, char** argv)
 		removeCreated(created);
 		throw wb::InputError(e.what());
 	}
+	catch (const wb::fluid::SolverError& e)
+	{
+		// the run itself failed (a divergence or NaN guard): exit status 1, the files so far kept
+		std::cerr << "wb_fluid: the run failed: " << e.what() << "\n";
+		return 1;
+	}
 	const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
 	// the case's own figures, then the common ones the case may have left out

@@ -64,6 +64,9 @@ std::string sweepCsv(const SweepFlight& f, long every)
 		                     kxStar(row.x_WP.y() - c.height, f.K(), c), row.v_WP.x() / c.wind,
 		                     row.w_WP.z() * c.geometry.length / V};
 		for (int k = 0; k < 5; ++k) {
+			// a CSV has no spelling for NaN either; the flight's rows are finite, so is this
+			if (!std::isfinite(v[k]))
+				throw SimulationError("sweep CSV of " + stem(c) + ": a non-finite value at t = " + formatNumber(row.t));
 			if (k) out += ',';
 			out += jsonNumber(v[k]);
 		}
