@@ -241,74 +241,72 @@ int run(int argc, char** argv)
 	gSteps = int(steps);
 	gReps = int(reps);
 	int threads = int(threadsOpt);
-	{
 #ifdef _OPENMP
-		omp_set_num_threads(threads);
-		threads = omp_get_max_threads();
+	omp_set_num_threads(threads);
+	threads = omp_get_max_threads();
 #else
-		threads = 1;
+	threads = 1;
 #endif
-		int n = int(rest.size());
-		benchmark::Initialize(&n, rest.data());
-		benchmark::RegisterBenchmark("qs2_computeLoads/1000_bodies", BM_Qs2ComputeLoads)->Unit(benchmark::kMicrosecond);
-		benchmark::RegisterBenchmark("uniform_wind_batch/1000_points", BM_UniformWindBatch)->Unit(benchmark::kMicrosecond);
-		benchmark::RegisterBenchmark("step_bare_bullet/1000_plates", BM_StepBare)->Unit(benchmark::kMicrosecond)->Iterations(200);
-		benchmark::RegisterBenchmark("step_aero_qs2/1000_plates", BM_StepAeroQs2)->Unit(benchmark::kMicrosecond)->Iterations(200);
-		benchmark::RunSpecifiedBenchmarks();
+	int n = int(rest.size());
+	benchmark::Initialize(&n, rest.data());
+	benchmark::RegisterBenchmark("qs2_computeLoads/1000_bodies", BM_Qs2ComputeLoads)->Unit(benchmark::kMicrosecond);
+	benchmark::RegisterBenchmark("uniform_wind_batch/1000_points", BM_UniformWindBatch)->Unit(benchmark::kMicrosecond);
+	benchmark::RegisterBenchmark("step_bare_bullet/1000_plates", BM_StepBare)->Unit(benchmark::kMicrosecond)->Iterations(200);
+	benchmark::RegisterBenchmark("step_aero_qs2/1000_plates", BM_StepAeroQs2)->Unit(benchmark::kMicrosecond)->Iterations(200);
+	benchmark::RunSpecifiedBenchmarks();
 
-		std::printf("\nside-by-side: %d plates, %d timed steps per repetition, %d repetitions (bare and aero alternating), "
-		            "dt = 1 ms, OpenMP threads = %d\n",
-		            gPlates, gSteps, gReps, threads);
-		std::vector<double> bareCpu, aeroCpu, bareWall, aeroWall;
-		int bareCcd = 0, aeroCcd = 0;
-		for (int r = 0; r < gReps; ++r)
-		{
-			const Timing b = timeScene(false, gSteps), a = timeScene(true, gSteps);
-			bareCpu.push_back(b.cpu);
-			bareWall.push_back(b.wall);
-			aeroCpu.push_back(a.cpu);
-			aeroWall.push_back(a.wall);
-			bareCcd = b.ccd;
-			aeroCcd = a.ccd;
-		}
-		auto us = [](double t) { return 1e6 * t / gSteps; };
-		auto mn = [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); };
-		std::printf("per step               CPU median   CPU min   wall median   wall min   [us]\n");
-		std::printf("bare Bullet          %12.1f %9.1f %13.1f %10.1f\n", us(median(bareCpu)), us(mn(bareCpu)),
-		            us(median(bareWall)), us(mn(bareWall)));
-		std::printf("Bullet + QS2 aero    %12.1f %9.1f %13.1f %10.1f\n", us(median(aeroCpu)), us(mn(aeroCpu)),
-		            us(median(aeroWall)), us(mn(aeroWall)));
-		std::printf("ratios: CPU median %.3f, CPU min %.3f, wall median %.3f, wall min %.3f\n",
-		            median(aeroCpu) / median(bareCpu), mn(aeroCpu) / mn(bareCpu), median(aeroWall) / median(bareWall),
-		            mn(aeroWall) / mn(bareWall));
-
-		std::printf("plates above the CCD motion threshold at the end: bare %d, aero %d (of %d): both drift with the "
-		            "wind, so Bullet's CCD work is the same in both runs\n",
-		            bareCcd, aeroCcd, gPlates);
-		// the same without CCD: Bullet's cheapest stepping of these bodies, the strictest baseline
-		std::vector<double> bareNoCcd, aeroNoCcd;
-		gCcd = false;
-		for (int r = 0; r < gReps; ++r)
-		{
-			bareNoCcd.push_back(timeScene(false, gSteps).cpu);
-			aeroNoCcd.push_back(timeScene(true, gSteps).cpu);
-		}
-		std::printf("without CCD: bare %.1f us, aero %.1f us per step (CPU medians), ratio %.3f (CPU min %.3f)\n",
-		            us(median(bareNoCcd)), us(median(aeroNoCcd)), median(aeroNoCcd) / median(bareNoCcd),
-		            mn(aeroNoCcd) / mn(bareNoCcd));
-		const Breakdown off = instrumentedRun(gSteps);
-		gCcd = true;
-		const Breakdown on = instrumentedRun(gSteps);
-		for (const auto& [name, b] : {std::pair<const char*, Breakdown>{"CCD on", on}, {"CCD off", off}})
-			std::printf("aero step breakdown, %s (instrumented run, CPU per step): total %.1f us = Bullet %.1f us + "
-			            "applyAerodynamics %.1f us (%.1f ns per plate) + updateAction (impact scan) %.1f us\n",
-			            name, us(b.total), us(b.total - b.preTick - b.action), us(b.preTick), 1e3 * us(b.preTick) / gPlates,
-			            us(b.action));
-		// ratios of process CPU times (medians): the machine is shared, wall times are not ours alone
-		std::printf("aero_overhead_ratio_ccd_off=%.3f\n", median(aeroNoCcd) / median(bareNoCcd));
-		std::printf("aero_overhead_ratio=%.3f\n", median(aeroCpu) / median(bareCpu));
-		return 0;
+	std::printf("\nside-by-side: %d plates, %d timed steps per repetition, %d repetitions (bare and aero alternating), "
+	            "dt = 1 ms, OpenMP threads = %d\n",
+	            gPlates, gSteps, gReps, threads);
+	std::vector<double> bareCpu, aeroCpu, bareWall, aeroWall;
+	int bareCcd = 0, aeroCcd = 0;
+	for (int r = 0; r < gReps; ++r)
+	{
+		const Timing b = timeScene(false, gSteps), a = timeScene(true, gSteps);
+		bareCpu.push_back(b.cpu);
+		bareWall.push_back(b.wall);
+		aeroCpu.push_back(a.cpu);
+		aeroWall.push_back(a.wall);
+		bareCcd = b.ccd;
+		aeroCcd = a.ccd;
 	}
+	auto us = [](double t) { return 1e6 * t / gSteps; };
+	auto mn = [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); };
+	std::printf("per step               CPU median   CPU min   wall median   wall min   [us]\n");
+	std::printf("bare Bullet          %12.1f %9.1f %13.1f %10.1f\n", us(median(bareCpu)), us(mn(bareCpu)),
+	            us(median(bareWall)), us(mn(bareWall)));
+	std::printf("Bullet + QS2 aero    %12.1f %9.1f %13.1f %10.1f\n", us(median(aeroCpu)), us(mn(aeroCpu)),
+	            us(median(aeroWall)), us(mn(aeroWall)));
+	std::printf("ratios: CPU median %.3f, CPU min %.3f, wall median %.3f, wall min %.3f\n",
+	            median(aeroCpu) / median(bareCpu), mn(aeroCpu) / mn(bareCpu), median(aeroWall) / median(bareWall),
+	            mn(aeroWall) / mn(bareWall));
+
+	std::printf("plates above the CCD motion threshold at the end: bare %d, aero %d (of %d): both drift with the "
+	            "wind, so Bullet's CCD work is the same in both runs\n",
+	            bareCcd, aeroCcd, gPlates);
+	// the same without CCD: Bullet's cheapest stepping of these bodies, the strictest baseline
+	std::vector<double> bareNoCcd, aeroNoCcd;
+	gCcd = false;
+	for (int r = 0; r < gReps; ++r)
+	{
+		bareNoCcd.push_back(timeScene(false, gSteps).cpu);
+		aeroNoCcd.push_back(timeScene(true, gSteps).cpu);
+	}
+	std::printf("without CCD: bare %.1f us, aero %.1f us per step (CPU medians), ratio %.3f (CPU min %.3f)\n",
+	            us(median(bareNoCcd)), us(median(aeroNoCcd)), median(aeroNoCcd) / median(bareNoCcd),
+	            mn(aeroNoCcd) / mn(bareNoCcd));
+	const Breakdown off = instrumentedRun(gSteps);
+	gCcd = true;
+	const Breakdown on = instrumentedRun(gSteps);
+	for (const auto& [name, b] : {std::pair<const char*, Breakdown>{"CCD on", on}, {"CCD off", off}})
+		std::printf("aero step breakdown, %s (instrumented run, CPU per step): total %.1f us = Bullet %.1f us + "
+		            "applyAerodynamics %.1f us (%.1f ns per plate) + updateAction (impact scan) %.1f us\n",
+		            name, us(b.total), us(b.total - b.preTick - b.action), us(b.preTick), 1e3 * us(b.preTick) / gPlates,
+		            us(b.action));
+	// ratios of process CPU times (medians): the machine is shared, wall times are not ours alone
+	std::printf("aero_overhead_ratio_ccd_off=%.3f\n", median(aeroNoCcd) / median(bareNoCcd));
+	std::printf("aero_overhead_ratio=%.3f\n", median(aeroCpu) / median(bareCpu));
+	return 0;
 }
 
 }  // namespace
