@@ -27,7 +27,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <cstring>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -36,7 +35,10 @@
 #include <omp.h>
 #endif
 
+#include "cli.h"
+#include "cli11_app.h"
 #include "process_clock.h"
+#include "provenance.h"
 #include "scene.h"
 #include "windborne/errors.h"
 
@@ -218,106 +220,98 @@ void BM_StepAeroQs2(benchmark::State& state)
 	state.SetItemsProcessed(state.iterations() * std::int64_t(gPlates));
 }
 
-long intArg(const char* name, const char* text, long lo, long hi)
+// our options (CLI11); the --benchmark_* ones go to Google Benchmark
+int run(int argc, char** argv)
 {
-	char* end = nullptr;
-	const long v = std::strtol(text, &end, 10);
-	if (!end || *end != '\0' || v < lo || v > hi)
-		throw InputError(std::string(name) + " = '" + text + "' is out of range: must be an integer in [" + std::to_string(lo) +
-		                 ", " + std::to_string(hi) + "]");
-	return v;
+	long plates = gPlates, steps = gSteps, reps = gReps, threadsOpt = 1;
+	std::vector<char*> ours{argv[0]}, rest{argv[0]};
+	for (int i = 1; i < argc; ++i)
+		(std::string(argv[i]).rfind("--benchmark_", 0) == 0 ? rest : ours).push_back(argv[i]);
+	CLI::App app("bench_aero: QS2 aerodynamics on many plates against bare Bullet stepping.", "bench_aero");
+	wb::setupToolApp(app, std::string("bench_aero ") + wb::windborneVersion());
+	app.footer("Google Benchmark's --benchmark_* options are passed on.");
+	wb::Cli11Options o(app);
+	o.integer({"plates", "", "N", "", "plates of the scene"}, plates, 1, 100000);
+	o.integer({"steps", "", "K", "", "timed steps per repetition"}, steps, 1, 100000);
+	o.integer({"reps", "", "R", "", "repetitions (bare and aero alternating)"}, reps, 1, 100000);
+	o.integer({"threads", "", "T", "", "OpenMP threads"}, threadsOpt, 1, 256);
+	if (!wb::parseToolCommandLine(app, int(ours.size()), ours.data(), std::cout))
+		return 0;
+	gPlates = int(plates);
+	gSteps = int(steps);
+	gReps = int(reps);
+	int threads = int(threadsOpt);
+#ifdef _OPENMP
+	omp_set_num_threads(threads);
+	threads = omp_get_max_threads();
+#else
+	threads = 1;
+#endif
+	int n = int(rest.size());
+	benchmark::Initialize(&n, rest.data());
+	benchmark::RegisterBenchmark("qs2_computeLoads/1000_bodies", BM_Qs2ComputeLoads)->Unit(benchmark::kMicrosecond);
+	benchmark::RegisterBenchmark("uniform_wind_batch/1000_points", BM_UniformWindBatch)->Unit(benchmark::kMicrosecond);
+	benchmark::RegisterBenchmark("step_bare_bullet/1000_plates", BM_StepBare)->Unit(benchmark::kMicrosecond)->Iterations(200);
+	benchmark::RegisterBenchmark("step_aero_qs2/1000_plates", BM_StepAeroQs2)->Unit(benchmark::kMicrosecond)->Iterations(200);
+	benchmark::RunSpecifiedBenchmarks();
+
+	std::printf("\nside-by-side: %d plates, %d timed steps per repetition, %d repetitions (bare and aero alternating), "
+	            "dt = 1 ms, OpenMP threads = %d\n",
+	            gPlates, gSteps, gReps, threads);
+	std::vector<double> bareCpu, aeroCpu, bareWall, aeroWall;
+	int bareCcd = 0, aeroCcd = 0;
+	for (int r = 0; r < gReps; ++r)
+	{
+		const Timing b = timeScene(false, gSteps), a = timeScene(true, gSteps);
+		bareCpu.push_back(b.cpu);
+		bareWall.push_back(b.wall);
+		aeroCpu.push_back(a.cpu);
+		aeroWall.push_back(a.wall);
+		bareCcd = b.ccd;
+		aeroCcd = a.ccd;
+	}
+	auto us = [](double t) { return 1e6 * t / gSteps; };
+	auto mn = [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); };
+	std::printf("per step               CPU median   CPU min   wall median   wall min   [us]\n");
+	std::printf("bare Bullet          %12.1f %9.1f %13.1f %10.1f\n", us(median(bareCpu)), us(mn(bareCpu)),
+	            us(median(bareWall)), us(mn(bareWall)));
+	std::printf("Bullet + QS2 aero    %12.1f %9.1f %13.1f %10.1f\n", us(median(aeroCpu)), us(mn(aeroCpu)),
+	            us(median(aeroWall)), us(mn(aeroWall)));
+	std::printf("ratios: CPU median %.3f, CPU min %.3f, wall median %.3f, wall min %.3f\n",
+	            median(aeroCpu) / median(bareCpu), mn(aeroCpu) / mn(bareCpu), median(aeroWall) / median(bareWall),
+	            mn(aeroWall) / mn(bareWall));
+
+	std::printf("plates above the CCD motion threshold at the end: bare %d, aero %d (of %d): both drift with the "
+	            "wind, so Bullet's CCD work is the same in both runs\n",
+	            bareCcd, aeroCcd, gPlates);
+	// the same without CCD: Bullet's cheapest stepping of these bodies, the strictest baseline
+	std::vector<double> bareNoCcd, aeroNoCcd;
+	gCcd = false;
+	for (int r = 0; r < gReps; ++r)
+	{
+		bareNoCcd.push_back(timeScene(false, gSteps).cpu);
+		aeroNoCcd.push_back(timeScene(true, gSteps).cpu);
+	}
+	std::printf("without CCD: bare %.1f us, aero %.1f us per step (CPU medians), ratio %.3f (CPU min %.3f)\n",
+	            us(median(bareNoCcd)), us(median(aeroNoCcd)), median(aeroNoCcd) / median(bareNoCcd),
+	            mn(aeroNoCcd) / mn(bareNoCcd));
+	const Breakdown off = instrumentedRun(gSteps);
+	gCcd = true;
+	const Breakdown on = instrumentedRun(gSteps);
+	for (const auto& [name, b] : {std::pair<const char*, Breakdown>{"CCD on", on}, {"CCD off", off}})
+		std::printf("aero step breakdown, %s (instrumented run, CPU per step): total %.1f us = Bullet %.1f us + "
+		            "applyAerodynamics %.1f us (%.1f ns per plate) + updateAction (impact scan) %.1f us\n",
+		            name, us(b.total), us(b.total - b.preTick - b.action), us(b.preTick), 1e3 * us(b.preTick) / gPlates,
+		            us(b.action));
+	// ratios of process CPU times (medians): the machine is shared, wall times are not ours alone
+	std::printf("aero_overhead_ratio_ccd_off=%.3f\n", median(aeroNoCcd) / median(bareNoCcd));
+	std::printf("aero_overhead_ratio=%.3f\n", median(aeroCpu) / median(bareCpu));
+	return 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv)
 {
-	try
-	{
-		// our options first; the rest goes to Google Benchmark
-		int threads = 1;
-		std::vector<char*> rest{argv[0]};
-		for (int i = 1; i < argc; ++i)
-		{
-			const std::string a = argv[i];
-			if ((a == "--plates" || a == "--steps" || a == "--reps" || a == "--threads") && i + 1 < argc)
-			{
-				const long v = intArg(a.c_str(), argv[++i], 1, a == "--threads" ? 256 : 100000);
-				(a == "--plates" ? gPlates : a == "--steps" ? gSteps : a == "--reps" ? gReps : threads) = int(v);
-			}
-			else
-				rest.push_back(argv[i]);
-		}
-#ifdef _OPENMP
-		omp_set_num_threads(threads);
-		threads = omp_get_max_threads();
-#else
-		threads = 1;
-#endif
-		int n = int(rest.size());
-		benchmark::Initialize(&n, rest.data());
-		benchmark::RegisterBenchmark("qs2_computeLoads/1000_bodies", BM_Qs2ComputeLoads)->Unit(benchmark::kMicrosecond);
-		benchmark::RegisterBenchmark("uniform_wind_batch/1000_points", BM_UniformWindBatch)->Unit(benchmark::kMicrosecond);
-		benchmark::RegisterBenchmark("step_bare_bullet/1000_plates", BM_StepBare)->Unit(benchmark::kMicrosecond)->Iterations(200);
-		benchmark::RegisterBenchmark("step_aero_qs2/1000_plates", BM_StepAeroQs2)->Unit(benchmark::kMicrosecond)->Iterations(200);
-		benchmark::RunSpecifiedBenchmarks();
-
-		std::printf("\nside-by-side: %d plates, %d timed steps per repetition, %d repetitions (bare and aero alternating), "
-		            "dt = 1 ms, OpenMP threads = %d\n",
-		            gPlates, gSteps, gReps, threads);
-		std::vector<double> bareCpu, aeroCpu, bareWall, aeroWall;
-		int bareCcd = 0, aeroCcd = 0;
-		for (int r = 0; r < gReps; ++r)
-		{
-			const Timing b = timeScene(false, gSteps), a = timeScene(true, gSteps);
-			bareCpu.push_back(b.cpu);
-			bareWall.push_back(b.wall);
-			aeroCpu.push_back(a.cpu);
-			aeroWall.push_back(a.wall);
-			bareCcd = b.ccd;
-			aeroCcd = a.ccd;
-		}
-		auto us = [](double t) { return 1e6 * t / gSteps; };
-		auto mn = [](const std::vector<double>& v) { return *std::min_element(v.begin(), v.end()); };
-		std::printf("per step               CPU median   CPU min   wall median   wall min   [us]\n");
-		std::printf("bare Bullet          %12.1f %9.1f %13.1f %10.1f\n", us(median(bareCpu)), us(mn(bareCpu)),
-		            us(median(bareWall)), us(mn(bareWall)));
-		std::printf("Bullet + QS2 aero    %12.1f %9.1f %13.1f %10.1f\n", us(median(aeroCpu)), us(mn(aeroCpu)),
-		            us(median(aeroWall)), us(mn(aeroWall)));
-		std::printf("ratios: CPU median %.3f, CPU min %.3f, wall median %.3f, wall min %.3f\n",
-		            median(aeroCpu) / median(bareCpu), mn(aeroCpu) / mn(bareCpu), median(aeroWall) / median(bareWall),
-		            mn(aeroWall) / mn(bareWall));
-
-		std::printf("plates above the CCD motion threshold at the end: bare %d, aero %d (of %d): both drift with the "
-		            "wind, so Bullet's CCD work is the same in both runs\n",
-		            bareCcd, aeroCcd, gPlates);
-		// the same without CCD: Bullet's cheapest stepping of these bodies, the strictest baseline
-		std::vector<double> bareNoCcd, aeroNoCcd;
-		gCcd = false;
-		for (int r = 0; r < gReps; ++r)
-		{
-			bareNoCcd.push_back(timeScene(false, gSteps).cpu);
-			aeroNoCcd.push_back(timeScene(true, gSteps).cpu);
-		}
-		std::printf("without CCD: bare %.1f us, aero %.1f us per step (CPU medians), ratio %.3f (CPU min %.3f)\n",
-		            us(median(bareNoCcd)), us(median(aeroNoCcd)), median(aeroNoCcd) / median(bareNoCcd),
-		            mn(aeroNoCcd) / mn(bareNoCcd));
-		const Breakdown off = instrumentedRun(gSteps);
-		gCcd = true;
-		const Breakdown on = instrumentedRun(gSteps);
-		for (const auto& [name, b] : {std::pair<const char*, Breakdown>{"CCD on", on}, {"CCD off", off}})
-			std::printf("aero step breakdown, %s (instrumented run, CPU per step): total %.1f us = Bullet %.1f us + "
-			            "applyAerodynamics %.1f us (%.1f ns per plate) + updateAction (impact scan) %.1f us\n",
-			            name, us(b.total), us(b.total - b.preTick - b.action), us(b.preTick), 1e3 * us(b.preTick) / gPlates,
-			            us(b.action));
-		// ratios of process CPU times (medians): the machine is shared, wall times are not ours alone
-		std::printf("aero_overhead_ratio_ccd_off=%.3f\n", median(aeroNoCcd) / median(bareNoCcd));
-		std::printf("aero_overhead_ratio=%.3f\n", median(aeroCpu) / median(bareCpu));
-		return 0;
-	}
-	catch (const std::exception& e)
-	{
-		std::fprintf(stderr, "bench_aero: %s\n", e.what());
-		return 2;
-	}
+	return wb::runToolMain("bench_aero", run, argc, argv);
 }

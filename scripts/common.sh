@@ -10,7 +10,9 @@ WB_PACKAGES=(build-essential cmake pkg-config libbullet-dev libeigen3-dev
              libgtest-dev libgmock-dev libbenchmark-dev libfftw3-dev zlib1g-dev libcli11-dev
              libtomlplusplus-dev
              python3-dev python3-numpy python3-pytest pybind11-dev
-             libglfw3-dev libgl-dev libegl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri)  # wb_view
+             libglfw3-dev libgl-dev libegl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri  # wb_view
+             nlohmann-json3-dev
+             clang libfuzzer-14-dev)
 
 wb_install_deps() {
   local missing=()

@@ -191,6 +191,13 @@ struct CheckpointOptions
 	std::string restart;
 };
 
+// the two options, as --help lists them
+wb::fluid_cases::CaseOptionList checkpointOptionList()
+{
+	return {{"checkpoint-every", "K", "write DIR/checkpoint.bin every K steps, >= 0 (default 0: none)"},
+	        {"restart", "FILE", "continue from a checkpoint written with the same options"}};
+}
+
 CheckpointOptions checkpointOptions(const wb::fluid_cases::FluidCaseOptions& opts)
 {
 	CheckpointOptions ck;
@@ -385,8 +392,14 @@ std::vector<double> parseList(const std::string& text)
 
 }  // namespace
 
-WB_FLUID_CASE(runForcedRotation, "forced-rotation",
-              "plate spun about its span axis; --omega-star W, --dim 2|3, --sweep 1 for the coefficient table")
+WB_FLUID_CASE(runForcedRotation, "forced-rotation", "plate spun about its span axis at omega* = omega L / U",
+              wb::fluid_cases::join({{{"omega-star", "W", "rotation rate omega L / U (default 0.75)"},
+                                      {"sweep", "0|1", "1: run every rate of --omega-list, the coefficient table (default 0)"},
+                                      {"omega-list", "W1,W2,...", "the sweep's rates > 0 (default 0.1,0.25,...,2.5)"},
+                                      {"cycles", "C", "rotations averaged, > 0 (default 2)"},
+                                      {"transient", "C", "rotations before the averages, >= 0 (default 1)"},
+                                      {"phase-bins", "B", "phase-average bins per rotation, in [2, 360] (default 12)"}},
+                                     checkpointOptionList(), rigOptions()}))
 {
 	const bool sweep = opts.extraInt("sweep", 0) != 0;
 	if (sweep && (opts.has("checkpoint-every") || opts.has("restart")))
@@ -492,17 +505,16 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 	result.set("sweep_ns_per_cell_step", cellSteps > 0.0 ? 1e9 * clock.wall() / cellSteps : std::nan(""));
 	result.set("cm_zero_omega_star", zero);
 	runs.back().settings.report(result);
-	std::string arr = "[";
-	const auto num = wb::fluid_cases::FluidCaseResult::formatNumber;
-	for (std::size_t k = 0; k < runs.size(); ++k)
+	wb::Json sweepRuns = wb::Json::array();
+	for (const RotationResult& r : runs)
 	{
-		const RotationResult& r = runs[k];
-		arr += std::string(k ? ", " : "") + "{\"omega_star\": " + num(r.omegaStar) + ", \"cd_mean\": " + num(r.cdMean) +
-		       ", \"cl_mean\": " + num(r.clMean) + ", \"cm_mean\": " + num(r.cmMean) + ", \"cd_rms\": " + num(r.cdRms) +
-		       ", \"cl_rms\": " + num(r.clRms) + ", \"cm_rms\": " + num(r.cmRms) + ", \"cs_mean\": " + num(r.csMean) +
-		       ", \"cs_rms\": " + num(r.csRms) + "}";
+		wb::Json run = wb::Json::object();
+		run.set("omega_star", r.omegaStar).set("cd_mean", r.cdMean).set("cl_mean", r.clMean).set("cm_mean", r.cmMean);
+		run.set("cd_rms", r.cdRms).set("cl_rms", r.clRms).set("cm_rms", r.cmRms).set("cs_mean", r.csMean);
+		run.set("cs_rms", r.csRms);
+		sweepRuns.push(run);
 	}
-	result.setRaw("sweep", arr + "]");
+	result.set("sweep", sweepRuns);
 }
 
 // wb_fluid free-rotation: the same plate, free to turn about its fixed span axis (Iversen
@@ -517,8 +529,12 @@ WB_FLUID_CASE(runForcedRotation, "forced-rotation",
 // default) may stall and swing instead.
 // --checkpoint-every K and --restart FILE work as in forced-rotation (same options and --threads;
 // a restart with another --omega-star, --inertia, --t-end or --t-avg is refused).
-WB_FLUID_CASE(runFreeRotation, "free-rotation",
-              "plate free to spin about its fixed span axis; --inertia I*, --omega-star W0 (start), --t-end, --t-avg")
+WB_FLUID_CASE(runFreeRotation, "free-rotation", "plate free to spin about its fixed span axis",
+              wb::fluid_cases::join({{{"omega-star", "W0", "initial rate omega L / U, in [0, 10] (default 0.3)"},
+                                      {"inertia", "I", "inertia about the span axis I / (rho L^4 W), > 0 (default 0.204)"},
+                                      {"t-end", "T", "end time in L/U (default 80)"},
+                                      {"t-avg", "T", "length of the averaging window in L/U, < --t-end (default 40)"}},
+                                     checkpointOptionList(), rigOptions()}))
 {
 	const double omega0 = opts.extraDouble("omega-star", 0.3);
 	if (!(omega0 >= 0.0 && omega0 <= 10.0))
