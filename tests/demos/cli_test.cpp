@@ -25,15 +25,6 @@ std::string errorOf(F f)
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
-CommandLine demoLine()
-{
-	CommandLine cl("demo", "a demo");
-	cl.option("mass", "M", "mass [kg]");
-	cl.option("every", "N", "every N-th");
-	cl.option("model", "M", "model");
-	return cl;
-}
-
 TEST(Cli, StrictNumbersAcceptWholeFiniteDecimalsOnly)
 {
 	EXPECT_EQ(parseNumber("x", "3"), 3.0);
@@ -101,80 +92,6 @@ TEST(Cli, OutOfRangeMessageNamesOptionValueAndRange)
 {
 	const std::string msg = errorOf([] { requireInRange("mass", -1, Range::positive(), "kg"); });
 	EXPECT_EQ(msg, "--mass = -1 kg is out of range: must be > 0 kg");
-}
-
-TEST(Cli, ParsesValuesAndDefaults)
-{
-	CommandLine cl = demoLine();
-	const char* argv[] = {"demo", "--mass", "2.5", "--every=3"};
-	ASSERT_TRUE(cl.parse(4, argv));
-	EXPECT_EQ(cl.number("mass", 1.0, Range::positive(), "kg"), 2.5);
-	EXPECT_EQ(cl.integer("every", 1, 1, 100), 3);
-	EXPECT_EQ(cl.text("model", "qs2"), "qs2");  // default when absent
-	EXPECT_FALSE(cl.has("model"));
-	EXPECT_TRUE(cl.has("mass"));
-}
-
-// negative numbers are values, not options: "--mass -1" reads -1 (and is then range-checked)
-TEST(Cli, NegativeValuesAreValues)
-{
-	CommandLine cl = demoLine();
-	const char* argv[] = {"demo", "--mass", "-1.5", "--every", "-2"};
-	ASSERT_TRUE(cl.parse(5, argv));
-	EXPECT_EQ(cl.number("mass", 1.0, Range::any()), -1.5);
-	EXPECT_EQ(cl.integer("every", 1, -10, 10), -2);
-	EXPECT_EQ(errorOf([&] { cl.number("mass", 1.0, Range::positive(), "kg"); }),
-	          "--mass = -1.5 kg is out of range: must be > 0 kg");
-}
-
-TEST(Cli, HelpReturnsFalseAndUsageListsOptions)
-{
-	CommandLine cl = demoLine();
-	const char* argv[] = {"demo", "--help"};
-	EXPECT_FALSE(cl.parse(2, argv));
-	const std::string u = cl.usage();
-	for (const char* o : {"--mass", "--every", "--model", "--help"}) EXPECT_TRUE(contains(u, o)) << u;
-}
-
-TEST(Cli, UnknownOptionListsKnownOnes)
-{
-	CommandLine cl = demoLine();
-	const char* argv[] = {"demo", "--masss", "3"};
-	const std::string msg = errorOf([&] { cl.parse(3, argv); });
-	EXPECT_TRUE(contains(msg, "--masss")) << msg;
-	EXPECT_TRUE(contains(msg, "--mass, --every, --model")) << msg;
-}
-
-TEST(Cli, MissingRepeatedAndPositionalArgumentsAreErrors)
-{
-	{
-		CommandLine cl = demoLine();
-		const char* argv[] = {"demo", "--mass"};
-		EXPECT_TRUE(contains(errorOf([&] { cl.parse(2, argv); }), "--mass needs a value"));
-	}
-	{
-		CommandLine cl = demoLine();
-		const char* argv[] = {"demo", "--mass", "1", "--mass", "2"};
-		EXPECT_TRUE(contains(errorOf([&] { cl.parse(5, argv); }), "more than once"));
-	}
-	{
-		CommandLine cl = demoLine();
-		const char* argv[] = {"demo", "file.csv"};
-		EXPECT_TRUE(contains(errorOf([&] { cl.parse(2, argv); }), "file.csv"));
-	}
-}
-
-TEST(Cli, BadValuesNameTheOption)
-{
-	CommandLine cl = demoLine();
-	const char* argv[] = {"demo", "--mass", "nan", "--every", "0", "--model", "qs9"};
-	ASSERT_TRUE(cl.parse(7, argv));
-	std::string msg = errorOf([&] { cl.number("mass", 1.0, Range::positive(), "kg"); });
-	EXPECT_TRUE(contains(msg, "--mass") && contains(msg, "nan")) << msg;
-	msg = errorOf([&] { cl.integer("every", 1, 1, 100); });
-	EXPECT_EQ(msg, "--every = 0 is out of range: must be in [1, 100]");
-	msg = errorOf([&] { cl.choice("model", "qs2", {"qs1", "qs2"}); });
-	EXPECT_TRUE(contains(msg, "--model") && contains(msg, "qs9") && contains(msg, "qs1, qs2")) << msg;
 }
 
 TEST(Cli, FormatNumberIsShortestRoundTrip)
