@@ -28,3 +28,9 @@ endif()
 if(WB_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
+
+# Open MPI (optional): wb_ensemble spreads its flights over ranks when MPI is found; without it
+# the build makes a one-process wb_ensemble that says so (third_party_notes/openmpi.md).
+if(WB_BUILD_DEMOS)
+  find_package(MPI QUIET COMPONENTS CXX)
+endif()

@@ -36,3 +36,9 @@ if(TARGET wb_fluid)
   target_sources(wb_fluid PRIVATE ${WB_FLUID_CASES})
   target_include_directories(wb_fluid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fluid_cases)
 endif()
+
+# wb_ensemble with MPI when it is found (cmake/WindborneDeps.cmake); one process otherwise.
+if(TARGET wb_ensemble AND MPI_CXX_FOUND)
+  target_link_libraries(wb_ensemble PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(wb_ensemble PRIVATE WB_HAVE_MPI=1)
+endif()

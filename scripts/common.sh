@@ -9,6 +9,8 @@ WB_JOBS="${WB_JOBS:-$(nproc 2>/dev/null || echo 2)}"
 WB_PACKAGES=(build-essential cmake pkg-config libbullet-dev libeigen3-dev
              libgtest-dev libgmock-dev libbenchmark-dev libfftw3-dev zlib1g-dev libcli11-dev
              libtomlplusplus-dev)
+# wb_ensemble across MPI ranks (the build works without them: one process)
+WB_PACKAGES+=(libopenmpi-dev openmpi-bin)
 
 wb_install_deps() {
   local missing=()

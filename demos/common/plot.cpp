@@ -205,6 +205,20 @@ void drawBand(Canvas& cv, const Frame& f, const PlotSeries& s)
 	}
 }
 
+void drawImage(Canvas& cv, const Frame& f, const PlotImage& im)
+{
+	const double dx = (im.x1 - im.x0) / im.nx, dy = (im.y1 - im.y0) / im.ny;
+	for (int iy = 0; iy < im.ny; ++iy)
+		for (int ix = 0; ix < im.nx; ++ix) {
+			// the pixel columns and rows whose centres fall in the cell, clipped to the plot area
+			const int c0 = std::max(f.left + 1, int(std::ceil(f.px(im.x0 + ix * dx) - 0.5)));
+			const int c1 = std::min(f.right - 1, int(std::ceil(f.px(im.x0 + (ix + 1) * dx) - 0.5)) - 1);
+			const int r0 = std::max(f.top + 1, int(std::floor(f.py(im.y0 + (iy + 1) * dy) + 0.5)));
+			const int r1 = std::min(f.bottom - 1, int(std::floor(f.py(im.y0 + iy * dy) + 0.5)) - 1);
+			if (c0 <= c1 && r0 <= r1) cv.fillRect(c0, r0, c1, r1, im.cells[std::size_t(ix + im.nx * iy)]);
+		}
+}
+
 void dataRange(const Plot& p, bool xAxis, double& lo, double& hi)
 {
 	lo = std::numeric_limits<double>::infinity();
@@ -270,6 +284,7 @@ void drawPlot(Canvas& cv, int x, int y, int w, int h, const Plot& p)
 		for (double v : xt) cv.line(f.px(v), f.top, f.px(v), f.bottom, gridColor);
 		for (double v : yt) cv.line(f.left, f.py(v), f.right, f.py(v), gridColor);
 	}
+	if (p.image.nx > 0) drawImage(cv, f, p.image);
 	for (const PlotSeries& ser : p.series)
 		if (!ser.band.empty()) drawBand(cv, f, ser);
 	for (const PlotSeries& ser : p.series) drawSeries(cv, f, ser);

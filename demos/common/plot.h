@@ -28,6 +28,15 @@ struct PlotSeries {
 
 enum class LegendCorner { TopLeft, TopRight, BottomLeft, BottomRight, None };
 
+// A map of nx x ny cells covering [x0, x1] x [y0, y1] in data coordinates, drawn under the
+// series; cells[ix + nx iy] is the colour of the cell whose lower-left corner is
+// (x0 + ix (x1 - x0) / nx, y0 + iy (y1 - y0) / ny). nx = 0: no map.
+struct PlotImage {
+	double x0 = 0, x1 = 1, y0 = 0, y1 = 1;
+	int nx = 0, ny = 0;
+	std::vector<Rgb> cells;
+};
+
 // One panel. Axis limits that are NaN are taken from the data (with a small margin).
 struct Plot {
 	std::string title, xLabel, yLabel;
@@ -39,6 +48,7 @@ struct Plot {
 	LegendCorner legend = LegendCorner::TopLeft;
 	int fontScale = 1;             // text scale of tick labels; titles and axis labels use +1
 	bool grid = true;              // light grid lines at the major ticks
+	PlotImage image;               // a map under the series (none by default)
 };
 
 // Draws marker m of half-size r [px] centred on (x, y).
