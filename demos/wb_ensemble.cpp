@@ -191,18 +191,32 @@ int run(int argc, char** argv)
 	int go = 1;
 	if (g_rank == 0) {
 		try {
+			// the error of the lowest flight index, whatever the threads
 			std::string error;
+			long errorIndex = e.flights;
 			std::atomic<bool> cfdChecked{false};
 #pragma omp parallel for schedule(static) num_threads(nThreads)
 			for (long i = 0; i < e.flights; ++i) {
-				if (!error.empty()) continue;
+				bool later;
+#pragma omp critical(wb_ensemble_error)
+				later = i > errorIndex;
+				if (later) continue;
 				try {
 					const EnsembleFlight f = sampleFlight(e, i);
 					// the model's own checks (a planar model's start); a coupled model once (it builds a grid)
-					if (f.config.model != "cfd" || !cfdChecked.exchange(true)) validateFlightModel(f.config);
+					if (f.config.model != "cfd" || !cfdChecked.exchange(true)) {
+						try {
+							validateFlightModel(f.config);
+						} catch (const InputError& ex) {
+							throw InputError("flight " + std::to_string(i) + " (seed " + std::to_string(e.seed) + "): " + ex.what());
+						}
+					}
 				} catch (const InputError& ex) {
 #pragma omp critical(wb_ensemble_error)
-					if (error.empty()) error = ex.what();
+					if (i < errorIndex) {
+						errorIndex = i;
+						error = ex.what();
+					}
 				}
 			}
 			if (!error.empty()) throw InputError(error);

@@ -29,10 +29,20 @@ if(WB_DEMO_TESTS AND WB_BUILD_DEMOS)
   target_compile_definitions(demo_tests PRIVATE WB_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                 WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # the tests run these tools as a user would
-  foreach(tool wb_flight wb_sweep wb_scene wb_fluid wb_seedfigs)
+  foreach(tool wb_flight wb_sweep wb_scene wb_fluid wb_seedfigs wb_ensemble)
     if(TARGET ${tool})
       add_dependencies(demo_tests ${tool})
     endif()
   endforeach()
   gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
+endif()
+
+# wb_ensemble on two MPI ranks against one rank, flights.csv byte for byte (needs an MPI build)
+if(TARGET wb_ensemble AND MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE)
+  add_test(NAME ensemble_mpi_two_ranks_match_one
+           COMMAND ${CMAKE_COMMAND} -DMPIEXEC=${MPIEXEC_EXECUTABLE} -DTOOL=$<TARGET_FILE:wb_ensemble>
+                   -DCONFIG=${PROJECT_SOURCE_DIR}/examples/ensemble.toml -DWORK=${CMAKE_CURRENT_BINARY_DIR}/ensemble_mpi
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/demos/ensemble_mpi_test.cmake)
+  set_tests_properties(ensemble_mpi_two_ranks_match_one PROPERTIES LABELS demos
+                       ENVIRONMENT "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 endif()

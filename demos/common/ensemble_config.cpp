@@ -182,7 +182,7 @@ public:
 		const ConfigNode* a = find(o);
 		if (!a) return;
 		if (a->kind != ConfigNode::Kind::Array || a->items.size() != std::size_t(n))
-			fail(*a, keyOf(o) + " is " + a->kindName() + ": must be an array of " + std::to_string(n) + " numbers or distributions (" +
+			fail(*a, keyOf(o) + " is " + a->kindName() + (a->kind == ConfigNode::Kind::Array ? " of " + std::to_string(a->items.size()) + " elements" : "") + ": must be an array of " + std::to_string(n) + " numbers or distributions (" +
 			             o.metavar + ")");
 		const std::vector<std::string> names = componentNames(o, n);
 		for (int k = 0; k < n; ++k) {

@@ -1,0 +1,26 @@
+# wb_ensemble on 2 MPI ranks writes the flights.csv of a 1-rank run byte for byte.
+# Arguments: MPIEXEC, TOOL (wb_ensemble), CONFIG (examples/ensemble.toml), WORK (a scratch folder).
+file(REMOVE_RECURSE ${WORK})
+foreach(np 1 2)
+  execute_process(COMMAND ${MPIEXEC} --oversubscribe -np ${np} ${TOOL} --config ${CONFIG} --flights 60 --threads 1
+                          --out ${WORK}/np${np}
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "mpirun -np ${np} wb_ensemble failed (${rc}): ${out} ${err}")
+  endif()
+endforeach()
+file(READ ${WORK}/np1/flights.csv one)
+file(READ ${WORK}/np2/flights.csv two)
+string(LENGTH "${one}" n)
+if(n LESS 1000)
+  message(FATAL_ERROR "flights.csv of one rank is too short (${n} bytes)")
+endif()
+if(NOT one STREQUAL two)
+  message(FATAL_ERROR "flights.csv differs between 1 and 2 ranks")
+endif()
+file(READ ${WORK}/np2/ensemble_summary.json summary)
+if(NOT summary MATCHES "\"ranks\": 2")
+  message(FATAL_ERROR "the 2-rank summary does not record 2 ranks")
+endif()
+file(REMOVE_RECURSE ${WORK})
+message(STATUS "1 and 2 ranks: the same ${n} bytes of flights.csv")
