@@ -13,7 +13,6 @@
 // flights are kept), 1 anything unexpected.
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -35,6 +34,7 @@
 #include "ensemble_outputs.h"
 #include "ensemble_run.h"
 #include "json.h"
+#include "process_clock.h"
 #include "provenance.h"
 #include "windborne/errors.h"
 
@@ -44,8 +44,6 @@ using namespace wb;
 
 std::atomic<bool> g_interrupt{false};
 extern "C" void onInterrupt(int) { g_interrupt.store(true); }
-
-double wallNow() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 int g_rank = 0, g_ranks = 1;
 bool g_flying = false;  // the ranks are exchanging chunks: an error must stop them all
@@ -266,7 +264,7 @@ int run(int argc, char** argv)
 		while (next < todo.size() && long(c.size()) < chunkSize) c.push_back(todo[next++]);
 		return c;
 	};
-	const double start = wallNow();
+	const double start = wallSeconds();
 	double nextReport = start + 5.0;
 	auto absorb = [&](const std::vector<EnsembleOutcome>& rows) {
 		if (rows.empty()) return;
@@ -277,7 +275,7 @@ int run(int argc, char** argv)
 		}
 	};
 	auto report = [&]() {
-		const double now = wallNow();
+		const double now = wallSeconds();
 		if (now < nextReport) return;
 		nextReport = now + 5.0;
 		long doneNow;

@@ -1,7 +1,6 @@
 #include "ensemble_run.h"
 
 #include <cerrno>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -12,6 +11,7 @@
 #include <unistd.h>
 
 #include "cli.h"
+#include "process_clock.h"
 #include "windborne/errors.h"
 
 namespace wb {
@@ -19,11 +19,6 @@ namespace wb {
 namespace {
 
 const char* const kRecordsMagic = "wb_ensemble records fingerprint=";
-
-double wallSeconds()
-{
-	return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 std::vector<std::string> splitCommas(const std::string& line)
 {
