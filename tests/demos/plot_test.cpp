@@ -130,6 +130,49 @@ TEST(Plot, BandShadesPlusMinusSigma)
 	EXPECT_GT(bottom - top, 20);
 }
 
+TEST(Plot, ImageCellsTileTheirPartOfThePlotArea)
+{
+	// a 2 x 1 map over the left half of x in [0, 2]: blue on [0, 0.5), green on [0.5, 1)
+	Canvas cv(400, 300);
+	const Rgb blue{0, 0, 230}, green{0, 200, 0};
+	Plot p;
+	p.xMin = 0;
+	p.xMax = 2;
+	p.yMin = 0;
+	p.yMax = 1;
+	p.grid = false;
+	p.image.x0 = 0;
+	p.image.x1 = 1;
+	p.image.y0 = 0;
+	p.image.y1 = 1;
+	p.image.nx = 2;
+	p.image.ny = 1;
+	p.image.cells = {blue, green};
+	drawPlot(cv, 0, 0, 400, 300, p);
+	const auto b = pixelsOf(cv, blue), g = pixelsOf(cv, green);
+	ASSERT_FALSE(b.empty());
+	ASSERT_FALSE(g.empty());
+	int bMax = -1, gMin = 1 << 20, gMax = -1;
+	for (const auto& q : b) bMax = std::max(bMax, q.first);
+	for (const auto& q : g) {
+		gMin = std::min(gMin, q.first);
+		gMax = std::max(gMax, q.first);
+	}
+	// adjacent without a gap or an overlap, equal widths within a pixel
+	EXPECT_EQ(gMin, bMax + 1);
+	int bMin = 1 << 20;
+	for (const auto& q : b) bMin = std::min(bMin, q.first);
+	EXPECT_NEAR(bMax - bMin, gMax - gMin, 1.0);
+	// each cell a full rectangle (tick marks drawn over its edge aside): its middle row is solid
+	int bTop = 1 << 20, bBottom = -1;
+	for (const auto& q : b) {
+		bTop = std::min(bTop, q.second);
+		bBottom = std::max(bBottom, q.second);
+	}
+	for (int x = bMin; x <= bMax; ++x) EXPECT_TRUE(cv.get(x, (bTop + bBottom) / 2) == blue) << x;
+	EXPECT_GT(bBottom - bTop, 200);
+}
+
 TEST(Plot, PaletteRunsFromBlueToRed)
 {
 	const std::vector<Rgb> p = palette(36);
