@@ -22,7 +22,7 @@
 //           each flight's cost its own wall time; makespan against max(max cost, sum / 2), the
 //           lower bound of any schedule on two workers.
 // The last two lines are `flights_per_second_per_core=X` and `mpi_efficiency_2=Y`
-// (Y = not_built without MPI).
+// (Y = not_built without MPI, not_run for --mpi-flights 0).
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -147,7 +147,7 @@ int main(int argc, char** argv)
 	}
 
 	// 1 and 2 MPI ranks on the tool
-	std::string efficiency = "not_built";
+	std::string efficiency = mpiFlights > 0 ? "not_built" : "not_run";
 	const std::string tool = binDir() + "/wb_ensemble";
 	const std::string version = "OMPI_ALLOW_RUN_AS_ROOT=1 " + tool + " --version 2>/dev/null | grep -q 'MPI: Open MPI'";
 	if (mpiFlights > 0 && std::system(version.c_str()) == 0) {

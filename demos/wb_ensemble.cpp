@@ -159,7 +159,7 @@ int run(int argc, char** argv)
 	options.number({"energy-threshold", "", "J", "J", "impact energy of the second impact-density map"}, opt.energy_threshold,
 	               Range::nonNegative());
 	options.text({"distances", "", "D1,D2,...", "m", "distances of the exceedance curves",
-	              "default: 0 and the 50 and 90 % quantiles of the landing distance"},
+	              "none: 0 and the 50 and 90 % quantiles of the landing distance"},
 	             distanceList);
 	app.footer(mpiText());
 	if (!parseToolCommandLine(app, argc, argv, g_rank == 0 ? static_cast<std::ostream&>(std::cout) : g_quiet)) return 0;
@@ -241,6 +241,9 @@ int run(int argc, char** argv)
 			throw;
 		}
 	}
+	// Ctrl-C or a kill: every rank finishes the flights in progress, rank 0 keeps their rows
+	std::signal(SIGINT, onInterrupt);
+	std::signal(SIGTERM, onInterrupt);
 #ifdef WB_HAVE_MPI
 	MPI_Bcast(&go, 1, MPI_INT, 0, MPI_COMM_WORLD);
 	if (!go) return 2;
@@ -251,8 +254,6 @@ int run(int argc, char** argv)
 	}
 #endif
 	g_flying = true;
-	std::signal(SIGINT, onInterrupt);
-	std::signal(SIGTERM, onInterrupt);
 
 	// chunks: about 8 per thread of every rank, at most 256 flights
 	const long total = long(todo.size());
@@ -327,7 +328,8 @@ int run(int argc, char** argv)
 	serve(true);
 	records->sync();
 	g_flying = false;
-	if (g_interrupt.load()) {
+	// a rank that was interrupted alone returns fewer rows than it was given
+	if (g_interrupt.load() || long(results.size()) < e.flights) {
 		std::fprintf(stderr, "wb_ensemble: interrupted with %zu of %ld flights finished (kept in %s); run the same command again to continue\n",
 		             results.size(), e.flights, EnsembleRecords::path(dir).c_str());
 		return 130;

@@ -211,8 +211,13 @@ FlightResult runFlight(const FlightConfig& c, const FlightRunControl& control)
 	const std::unique_ptr<ForceModel> model = makeModel(c);
 	cfd::CfdAeroModel* cfdModel = dynamic_cast<cfd::CfdAeroModel*>(model.get());
 
-	// the world: gravity, ground plane y = 0
-	btDefaultCollisionConfiguration config;
+	// the world: gravity, ground plane y = 0. One body meets one plane, so the contact pools are
+	// small: Bullet zeroes its 4096-entry default pools in every world (about 1 ms, a sixth of a
+	// QS3D flight in an ensemble), and a full pool falls back to the heap.
+	btDefaultCollisionConstructionInfo poolSizes;
+	poolSizes.m_defaultMaxPersistentManifoldPoolSize = 64;
+	poolSizes.m_defaultMaxCollisionAlgorithmPoolSize = 64;
+	btDefaultCollisionConfiguration config(poolSizes);
 	btCollisionDispatcher dispatcher(&config);
 	btDbvtBroadphase broadphase;
 	btSequentialImpulseConstraintSolver solver;
