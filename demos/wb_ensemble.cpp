@@ -70,15 +70,16 @@ std::vector<EnsembleOutcome> flyChunk(const EnsembleConfig& e, const std::vector
 {
 	std::vector<EnsembleOutcome> out(chunk.size());
 	std::string error;
+	std::atomic<bool> failed{false};
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
 	for (long k = 0; k < long(chunk.size()); ++k) {
-		if (g_interrupt.load() || !error.empty()) continue;
+		if (g_interrupt.load() || failed.load()) continue;
 		try {
 			out[std::size_t(k)] = flyEnsembleFlight(e, chunk[std::size_t(k)]);
 			if (done) done(out[std::size_t(k)]);
 		} catch (const std::exception& ex) {
 #pragma omp critical(wb_ensemble_error)
-			if (error.empty()) error = "flight " + std::to_string(chunk[std::size_t(k)]) + ": " + ex.what();
+			if (!failed.exchange(true)) error = "flight " + std::to_string(chunk[std::size_t(k)]) + ": " + ex.what();
 		}
 		if (between && omp_get_thread_num() == 0) between();
 	}

@@ -268,7 +268,47 @@ private:
 	std::vector<std::string>& m_values;
 };
 
+// The summary keys of the options that are sampled.
+class SampledKeys : public OptionVisitor {
+public:
+	SampledKeys(const EnsembleConfig& e, std::set<std::string>& keys) : m_e(e), m_keys(keys) {}
+	void number(const OptionInfo& o, double&, const Range&) override { note(o, keyOf(o)); }
+	void integer(const OptionInfo& o, long&, long, long) override { note(o, keyOf(o)); }
+	void choice(const OptionInfo& o, std::string&, const std::vector<std::string>&) override { note(o, keyOf(o)); }
+	void inputFile(const OptionInfo&, std::string&) override {}
+	void text(const OptionInfo&, std::string&) override {}
+	void flag(const OptionInfo&, bool&) override {}
+	void vector(const OptionInfo& o, double*, int n, const Range&) override
+	{
+		const std::vector<std::string> names = componentNames(o, n);
+		for (int k = 0; k < n; ++k) note(o, keyOf(o) + "_" + lower(names[std::size_t(k)]));
+	}
+
+private:
+	void note(const OptionInfo& o, const std::string& key)
+	{
+		for (const EnsembleVariable* v : m_e.sampled())
+			if (v->key == key) m_keys.insert(o.key);
+	}
+	const EnsembleConfig& m_e;
+	std::set<std::string>& m_keys;
+};
+
 }  // namespace
+
+Json fixedFlightInputs(const EnsembleConfig& e)
+{
+	std::set<std::string> sampled;
+	FlightConfig copy = e.base;
+	SampledKeys keys(e, sampled);
+	visitFlightOptions(keys, copy);
+	if (e.useDensity) sampled.insert("mass");
+	const Json all = flightInputs(e.base);
+	Json out = Json::object();
+	for (const auto& kv : all.members())
+		if (!sampled.count(kv.first)) out.set(kv.first, kv.second);
+	return out;
+}
 
 std::vector<const EnsembleVariable*> EnsembleConfig::sampled() const
 {

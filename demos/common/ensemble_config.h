@@ -29,6 +29,7 @@
 #include "config_file.h"
 #include "distributions.h"
 #include "flight.h"
+#include "json.h"
 
 namespace wb {
 
@@ -52,6 +53,10 @@ struct EnsembleConfig {
 	// and the seed; a resumed run refuses records with another one. Not of `flights`.
 	std::string fingerprint() const;
 };
+
+// The summary's `inputs` block of the fixed flight inputs (flightInputs, flight_options.h) without
+// the options that are sampled (and without `mass` when it comes from `density`).
+Json fixedFlightInputs(const EnsembleConfig& e);
 
 // Reads the file; every error is an InputError "FILE:LINE: key ...: accepted range".
 EnsembleConfig readEnsembleConfig(const std::string& path);

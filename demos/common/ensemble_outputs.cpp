@@ -182,7 +182,7 @@ Json ensembleSummary(const EnsembleConfig& e, const std::vector<EnsembleOutcome>
 	Json given = Json::object();
 	for (const EnsembleVariable& v : e.inputs) given.set(v.key, Json(v.dist.describe()));
 	j.set("config", given);
-	j.set("inputs", flightInputs(e.base));
+	j.set("inputs", fixedFlightInputs(e));
 	Json st = Json::object();
 	for (const auto& f : {std::make_pair("flight_time", &EnsembleOutcome::flight_time), std::make_pair("distance", &EnsembleOutcome::distance),
 	                      std::make_pair("x", &EnsembleOutcome::x), std::make_pair("z", &EnsembleOutcome::z),

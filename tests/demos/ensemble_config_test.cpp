@@ -33,6 +33,16 @@ TEST(EnsembleConfig, FixedValuesSetTheBaseAndDistributionsAreTheSampledColumns)
 	}
 }
 
+TEST(EnsembleConfig, FixedInputsBlockLeavesOutTheSampledOptions)
+{
+	const Json in = fixedFlightInputs(parse("alpha0 = { uniform = [-9, 9] }\nomega0 = [0, 0, { normal = [0, 1] }]\ndensity = 100\n"));
+	EXPECT_FALSE(in.has("alpha0_deg"));
+	EXPECT_FALSE(in.has("omega0"));
+	EXPECT_FALSE(in.has("mass"));
+	EXPECT_EQ(in["wind"].asNumber(), 20.0);
+	EXPECT_EQ(in["model"].asString(), "qs3d");
+}
+
 TEST(EnsembleConfig, DensityTimesEachFlightsVolumeIsItsMass)
 {
 	const EnsembleConfig e = parse("density = 120\nthickness = { uniform = [0.01, 0.03] }\nlength = 2\n");
