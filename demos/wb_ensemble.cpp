@@ -187,7 +187,7 @@ int run(int argc, char** argv)
 	std::unique_ptr<EnsembleRecords> records;
 	std::vector<long> todo;
 	long kept = 0;
-	int go = 1;
+	[[maybe_unused]] int go = 1;  // rank 0's verdict for the other ranks
 	if (g_rank == 0) {
 		try {
 			// the error of the lowest flight index, whatever the threads
@@ -287,7 +287,9 @@ int run(int argc, char** argv)
 		std::fprintf(stderr, "wb_ensemble: %ld of %ld flights, %.1f flights/s, about %.0f s left\n", doneNow + kept, e.flights, rate,
 		             (total - doneNow) / std::max(rate, 1e-9));
 	};
+#ifdef WB_HAVE_MPI
 	int activeWorkers = g_ranks - 1;
+#endif
 	// rank 0 answers the other ranks' requests: their rows in, the next chunk out
 	auto serve = [&](bool wait) {
 #ifdef WB_HAVE_MPI
@@ -360,6 +362,7 @@ int run(int argc, char** argv)
 	return 0;
 }
 
+#ifdef WB_HAVE_MPI
 // a rank other than 0 keeps quiet about bad input (rank 0 prints the one error line); an error
 // while flying is its own
 int runQuiet(int argc, char** argv)
@@ -371,6 +374,8 @@ int runQuiet(int argc, char** argv)
 		return dynamic_cast<const InputError*>(&ex) || dynamic_cast<const SimulationError*>(&ex) ? 2 : 1;
 	}
 }
+
+#endif
 
 }  // namespace
 
