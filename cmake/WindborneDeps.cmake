@@ -58,3 +58,9 @@ if(WB_TOP_LEVEL AND WB_BUILD_DEMOS)
     set(WB_PYTHON_FOUND ON)
   endif()
 endif()
+
+# Open MPI (optional): wb_ensemble spreads its flights over ranks when MPI is found; without it
+# the build makes a one-process wb_ensemble that says so (third_party_notes/openmpi.md).
+if(WB_BUILD_DEMOS)
+  find_package(MPI QUIET COMPONENTS CXX)
+endif()

@@ -51,3 +51,9 @@ if(WB_VIEWER)
   target_link_libraries(windborne_view PUBLIC windborne_demo_common PRIVATE glfw OpenGL::OpenGL OpenGL::EGL ZLIB::ZLIB)
   target_link_libraries(wb_view PRIVATE windborne_view)
 endif()
+
+# wb_ensemble with MPI when it is found (cmake/WindborneDeps.cmake); one process otherwise.
+if(TARGET wb_ensemble AND MPI_CXX_FOUND)
+  target_link_libraries(wb_ensemble PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(wb_ensemble PRIVATE WB_HAVE_MPI=1)
+endif()

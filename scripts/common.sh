@@ -13,6 +13,8 @@ WB_PACKAGES=(build-essential cmake pkg-config libbullet-dev libeigen3-dev
              libglfw3-dev libgl-dev libegl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri  # wb_view
              nlohmann-json3-dev
              clang libfuzzer-14-dev)
+# wb_ensemble across MPI ranks (the build works without them: one process)
+WB_PACKAGES+=(libopenmpi-dev openmpi-bin)
 
 wb_install_deps() {
   local missing=()
