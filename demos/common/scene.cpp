@@ -102,6 +102,27 @@ void validate(const SceneDef& def)
 	if (def.wind.ramp > 0 && !(referenceSpeed(def.wind) > 0))
 		throw InputError("wind.ramp = " + std::to_string(def.wind.ramp) +
 		                 " m/s^2 needs a reference speed > 0 m/s to ramp to");
+	if (def.wind.building_wake)
+	{
+		const SceneWind& w = def.wind;
+		if (w.kind == SceneWind::Kind::Uniform)
+			throw InputError("wind.building_wake = true needs a power or log profile: a uniform wind has no ground layer");
+		if (def.buildings.empty())
+			throw InputError("wind.building_wake = true needs a building: the scene has none");
+		withPrefix("wind.", [&] {
+			requireClosed("wake_cells_per_height", w.wake_cells_per_height, 4, 32);
+			requireOpen("wake_spin_up", w.wake_spin_up, 0, 1000 * (1 + 1e-12));
+			requireOpen("wake_average", w.wake_average, 0, 1000 * (1 + 1e-12));
+		});
+		const BuildingDef& b = def.buildings[0];
+		const double H = b.size.y(), cell = H / w.wake_cells_per_height;
+		if (std::fabs(b.center_W.y() - 0.5 * H) > 1e-9 * H)
+			throw InputError("buildings[0].center = " + vec(b.center_W) + " m is out of range for wind.building_wake: the building must stand on the ground (centre y = height / 2)");
+		if (std::min(b.size.x(), b.size.z()) < 4 * cell * (1 - 1e-12))
+			throw InputError("wind.wake_cells_per_height = " + std::to_string(w.wake_cells_per_height) +
+			                 " is out of range: the 4 cells it needs across buildings[0]'s smallest extent must be >= " +
+			                 std::to_string(4 * H / std::min(b.size.x(), b.size.z())));
+	}
 	if (!def.plate_models.empty() && def.plate_models.size() != def.plates.size())
 		throw InputError("plate_models has " + std::to_string(def.plate_models.size()) + " entries: must be empty or one per plate (" +
 		                 std::to_string(def.plates.size()) + ")");
@@ -111,6 +132,42 @@ void validate(const SceneDef& def)
 			throw InputError("plates[" + std::to_string(i) + "].model = '" + def.plate_models[i] + "' is out of range: must be a registered force model");
 	for (std::size_t r = 0; r < def.roofs.size(); ++r)
 		validate(def.roofs[r], def.buildings, "roofs[" + std::to_string(r) + "].");
+}
+
+cfd::BuildingWakeDef buildingWakeDef(const SceneDef& def)
+{
+	const SceneWind& w = def.wind;
+	const BuildingDef& b = def.buildings.at(0);
+	cfd::BuildingWakeDef d;
+	if (w.kind == SceneWind::Kind::PowerLaw)
+	{
+		d.inflow.law = ProfileLaw::Power;
+		d.inflow.u_ref = w.power_law.u_ref;
+		d.inflow.y_ref = w.power_law.y_ref;
+		d.inflow.exponent = w.power_law.exponent;
+	}
+	else
+	{
+		d.inflow.law = ProfileLaw::Log;
+		d.inflow.u_ref = w.log_law.u_ref;
+		d.inflow.y_ref = w.log_law.y_ref;
+		d.inflow.z0 = w.log_law.z0;
+	}
+	d.dim = 3;
+	d.building_x = b.center_W.x() - 0.5 * b.size.x();
+	d.building_length = b.size.x();
+	d.building_height = b.size.y();
+	d.building_width = b.size.z();
+	d.building_z = b.center_W.z();
+	d.cell = b.size.y() / w.wake_cells_per_height;
+	d.upstream = 3.0;
+	d.downstream = 8.0;
+	d.fringe = 2.0;
+	d.top = 5.0;
+	d.side = 3.0;
+	d.spin_up = w.wake_spin_up;
+	d.average = w.wake_average;
+	return d;
 }
 
 double referenceSpeed(const SceneWind& w)
@@ -177,7 +234,9 @@ Scene::Scene(const SceneDef& def) : m_def(def)
 
 	// wind, model and plugin
 	std::unique_ptr<WindField> wind;
-	if (def.wind.kind == SceneWind::Kind::Uniform)
+	if (def.wind.building_wake)
+		wind = std::make_unique<cfd::BuildingWake>(buildingWakeDef(def));
+	else if (def.wind.kind == SceneWind::Kind::Uniform)
 		wind = std::make_unique<UniformWind>(def.wind.uniform_W);
 	else if (def.wind.kind == SceneWind::Kind::PowerLaw)
 		wind = std::make_unique<PowerLawWind>(def.wind.power_law);

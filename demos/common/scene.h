@@ -24,6 +24,7 @@
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 
 #include "roof.h"
+#include "windborne/cfd/building_wake.h"
 #include "windborne/aero_plugin.h"
 #include "windborne/force_model.h"
 #include "windborne/plate.h"
@@ -52,6 +53,12 @@ struct SceneWind
 	PowerLawParams power_law;        // PowerLaw: U(y) = u_ref (y / y_ref)^a, zero at y <= 0
 	LogLawParams log_law;            // LogLaw: U(y) = u_ref ln(y / z0) / ln(y_ref / z0) (wind_field.h)
 	double ramp = 0.0;               // [m/s^2], >= 0; 0: steady
+	// the wind solver's mean 3D flow around buildings[0] (cfd::BuildingWake) instead of the bare
+	// profile inside the solved box; needs a power or log profile and the building on the ground
+	bool building_wake = false;
+	double wake_cells_per_height = 8.0;  // cells across the building's height, [4, 32]
+	double wake_spin_up = 20.0;          // time before averaging, in H / U(H), (0, 1000]
+	double wake_average = 40.0;          // averaging time, in H / U(H), (0, 1000]
 };
 // U_ref of the wind's kind: |uniform_W|, power_law.u_ref or log_law.u_ref [m/s].
 double referenceSpeed(const SceneWind& w);
@@ -78,6 +85,10 @@ struct SceneDef
 
 // Throws wb::InputError naming the first bad field (plates[i].mass, buildings[i].size, dt ...).
 void validate(const SceneDef& def);
+// The wind solver's run for wind.building_wake: buildings[0] as a 3D box, the scene's profile at
+// the inflow, a box 3 H upstream, 8 H downstream (then a 2 H fringe), 5 H high and 3 H beyond
+// each side wall, cells of H / wake_cells_per_height.
+cfd::BuildingWakeDef buildingWakeDef(const SceneDef& def);
 
 // What a plate first hit.
 enum class HitKind { None, Ground, Building, Plate };

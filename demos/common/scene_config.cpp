@@ -86,6 +86,18 @@ void readWind(ConfigTable& w, SceneWind& wind)
 		wind.log_law.z0 = w.number("roughness", 0.03, 1e-5, 5, "m");
 		refuseForeign(w, "exponent", "it belongs to profile = 'power'");
 	}
+	wind.building_wake = w.boolean("building_wake", false);
+	if (wind.building_wake)
+	{
+		wind.wake_cells_per_height = w.number("wake_cells_per_height", wind.wake_cells_per_height, 4, 32);
+		wind.wake_spin_up = w.number("wake_spin_up", wind.wake_spin_up, 1e-3, 1000, "H/U(H)");
+		wind.wake_average = w.number("wake_average", wind.wake_average, 1e-3, 1000, "H/U(H)");
+		if (profile == "uniform")
+			throw InputError(w.source().where() + ": building_wake = true in [wind] needs profile = 'power' or 'log': a uniform wind has no ground layer");
+	}
+	else
+		for (const char* k : {"wake_cells_per_height", "wake_spin_up", "wake_average"})
+			refuseForeign(w, k, "it belongs to building_wake = true");
 	if (wind.ramp > 0 && !(speed > 0))
 		throw InputError(w.source().where() + ": ramp = " + std::to_string(wind.ramp) + " m/s^2 in [wind] needs speed > 0 m/s (the speed it ramps to)");
 	w.finish();
