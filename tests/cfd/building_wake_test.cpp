@@ -16,7 +16,7 @@
 namespace wb::cfd {
 namespace {
 
-// a coarse run: 6 cells across the 6 m eaves, 30 x 76 cells, 40 H/U
+// a coarse run: 6 cells across the 6 m eaves, 94 x 30 cells (fringe included), 40 H/U
 BuildingWakeDef coarseDef()
 {
 	BuildingWakeDef d;
@@ -58,6 +58,19 @@ TEST(BuildingWake, DeficitBehindSpeedUpOverRoofStillInside)
 	// steady: the same at any time; outside the box the free profile
 	EXPECT_EQ(w.velocityAt(0, roof), w.velocityAt(12.5, roof));
 	EXPECT_EQ(w.velocityAt(0, btVector3(500, 7, 0)), w.inflow().velocity(7));
+}
+
+// the mean reverse flow behind the building stays below the wind at the eaves (measured 0.76
+// U(H) on this grid with a box 5 H high, blockage 1/5; 1.8 U(H) when backflow could enter through
+// the outflow face and the ground had no stress); the blockage is H over the box height
+TEST(BuildingWake, MeanReverseFlowBehindBuildingStaysBelowEavesWind)
+{
+	const BuildingWake& w = coarseWake();
+	const double U = w.inflow().speed(6.0);
+	EXPECT_GT(w.maxReverseSpeed(), 0.1 * U);
+	EXPECT_LT(w.maxReverseSpeed(), 0.9 * U);
+	EXPECT_NEAR(w.blockage(), 1.0 / 5.0, 1e-12);
+	EXPECT_GT(w.reattachmentLength(), 2.0 * 6.0);
 }
 
 // the reference plate released at rest 1 m above the middle of the roof, QS2: its position after
