@@ -7,10 +7,12 @@
 // crosswind width `building_width` centred at z = `building_z`. The wind solver (fluid/: staggered
 // finite volumes, QUICK advection, Vreman subgrid viscosity, FFT Poisson) runs in a box from
 // `upstream` building heights before the building to `downstream` heights after it, `top` heights
-// high and (3D) `side` heights beside each side wall: inflow face x-min with the mean profile,
-// convective outflow at x-max, a no-slip ground, free-slip top and sides. The building's cells
-// are immersed by volume penalisation: the body force f = -u / dt on the faces inside the box
-// takes the velocity there to zero within each step. After `spin_up` building-height transit times
+// high and (3D) `side` heights beside each side wall, then a `fringe` that relaxes the flow to
+// the inflow profile before the outflow face (no backflow enters there; the fringe is not
+// served): inflow face x-min with the mean profile, convective outflow at x-max, free-slip top
+// and sides, and a ground whose stress is the rough-wall log law on the first row of cells. The
+// building's cells are immersed by volume penalisation: the body force f = -u / dt on the faces
+// inside the box takes the velocity there to zero within each step. After `spin_up` building-height transit times
 // H / U(H) the velocity is averaged over `average` more; that mean field is frozen into the solver
 // and sampled by FluidWindField at any time. Outside the solver's box the wind is the inflow
 // profile. Measured numbers and limits: docs/models/wind-fields.md.
