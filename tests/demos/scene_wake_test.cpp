@@ -1,11 +1,12 @@
 // The wind solver's mean flow around a scene's building as the scene's wind
 // (SceneWind::building_wake, demos/common/scene.cpp): slower than the profile in the wake, and a
-// plate released from the roof lands elsewhere than in the bare profile. Coarse: 4 cells across
+// plate released from the roof lands elsewhere than in the bare profile; the [wind] keys. Coarse: 4 cells across
 // the 6 m building, 10 + 20 H/U(H).
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "config_file.h"
 #include "scene.h"
 #include "scene_config.h"
 #include "windborne/errors.h"
@@ -88,6 +89,32 @@ TEST(SceneWake, BadWakeSettingsNameTheKey)
 	} catch (const InputError& e) {
 		EXPECT_NE(std::string(e.what()).find("wake_cells_per_height"), std::string::npos) << e.what();
 	}
+}
+
+TEST(SceneWake, ConfigKeysReachTheSceneAndWakeKeysWithoutTheWakeAreRefused)
+{
+	const SceneConfig c = sceneConfigFrom(config::parseConfigText(
+		"[wind]\nprofile = 'log'\nbuilding_wake = true\nwake_cells_per_height = 6\nwake_spin_up = 12\nwake_average = 30\n"
+		"[[building]]\nsize = [6, 6, 6]\n",
+		"scene.toml"));
+	EXPECT_TRUE(c.def.wind.building_wake);
+	EXPECT_EQ(c.def.wind.wake_cells_per_height, 6);
+	EXPECT_EQ(c.def.wind.wake_spin_up, 12);
+	EXPECT_EQ(c.def.wind.wake_average, 30);
+	const cfd::BuildingWakeDef d = buildingWakeDef(c.def);
+	EXPECT_EQ(d.dim, 3);
+	EXPECT_EQ(d.cell, 1.0);
+	EXPECT_EQ(d.building_x, -3.0);
+	EXPECT_EQ(d.inflow.law, ProfileLaw::Log);
+	EXPECT_EQ(d.inflow.z0, c.def.wind.log_law.z0);
+	try {
+		sceneConfigFrom(config::parseConfigText("[wind]\nwake_average = 30\n", "scene.toml"));
+		ADD_FAILURE() << "accepted wake_average without building_wake";
+	} catch (const InputError& e) {
+		EXPECT_NE(std::string(e.what()).find("wake_average"), std::string::npos) << e.what();
+	}
+	EXPECT_THROW(sceneConfigFrom(config::parseConfigText("[wind]\nprofile = 'uniform'\nbuilding_wake = true\n[[building]]\n", "scene.toml")),
+	             InputError);
 }
 
 }  // namespace
