@@ -24,13 +24,16 @@ option(WB_BUILD_TESTS "Build tests/" ${WB_TOP_LEVEL})
 option(WB_BUILD_BENCH "Build bench/" ${WB_TOP_LEVEL})
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(WindborneDeps)
-
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# warnings per target (wb_target_options), WB_WARNINGS_AS_ERRORS, WB_SANITIZE
+include(WbTargetOptions)
 
 add_subdirectory(fluid)
 add_subdirectory(plugin)
 add_subdirectory(cfd)
+# cmake --install: libraries, public headers, windborneConfig.cmake (find_package(windborne))
+include(WindborneInstall)
 if(WB_BUILD_DEMOS)
   add_subdirectory(demos)
 endif()

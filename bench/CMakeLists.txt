@@ -1,9 +1,17 @@
 # Benchmarks: each prints its baseline and a ratio in the same run. Never run by ctest.
-file(GLOB WB_BENCH_MAINS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-foreach(src ${WB_BENCH_MAINS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE windborne::cfd benchmark::benchmark)
+# One executable per name, built from bench/<name>.cpp. A new bench: add its name here.
+set(WB_BENCHES
+  bench_aero
+  bench_coupled
+  bench_fluid_cavity
+  bench_fluid_rig
+  bench_fluid_tgv
+  bench_force_models
+)
+foreach(name ${WB_BENCHES})
+  add_executable(${name} ${name}.cpp)
+  wb_target_options(${name})
+  target_link_libraries(${name} PRIVATE windborne::cfd benchmark::benchmark OpenMP::OpenMP_CXX)
   if(TARGET windborne_demo_common)
     target_link_libraries(${name} PRIVATE windborne_demo_common)
     # bench_fluid_rig and bench_coupled build wb_fluid's rig from its own set-up code (demos/fluid_cases/plate_rig.h)

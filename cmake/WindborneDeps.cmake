@@ -21,6 +21,11 @@ endif()
 # FFTW3 (double + OpenMP) for the fluid solver's exact Poisson solve.
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET GLOBAL fftw3>=3.3)
 find_library(FFTW3_OMP_LIBRARY NAMES fftw3_omp REQUIRED)
+# as a target, so that the installed package names it (cmake/windborneConfig.cmake.in finds it again)
+if(NOT TARGET WbFFTW3::omp)
+  add_library(WbFFTW3::omp UNKNOWN IMPORTED GLOBAL)
+  set_target_properties(WbFFTW3::omp PROPERTIES IMPORTED_LOCATION "${FFTW3_OMP_LIBRARY}")
+endif()
 
 if(WB_BUILD_TESTS)
   find_package(GTest REQUIRED)

@@ -1,8 +1,33 @@
 # Shared demo support (CLI parsing, JSON, atomic file output, PNG canvas and plots, scenes).
-file(GLOB WB_DEMO_COMMON CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/common/*.cpp)
-add_library(windborne_demo_common ${WB_DEMO_COMMON})
+# Sources are listed one per line (add a new file in alphabetical order).
+add_library(windborne_demo_common
+  common/atomic_file.cpp
+  common/body_outline.cpp
+  common/canvas.cpp
+  common/cfd_flight_outputs.cpp
+  common/cli.cpp
+  common/cli11_app.cpp
+  common/config_file.cpp
+  common/debug_draw_renderer.cpp
+  common/fig5_plot.cpp
+  common/flight.cpp
+  common/flight_options.cpp
+  common/flight_run.cpp
+  common/json.cpp
+  common/mode_map.cpp
+  common/option_table.cpp
+  common/phase_average.cpp
+  common/plot.cpp
+  common/provenance.cpp
+  common/scene.cpp
+  common/seed_figures.cpp
+  common/sweep_flights.cpp
+  common/trajectory_csv.cpp
+  common/vorticity_snapshot.cpp
+)
+wb_target_options(windborne_demo_common)
 target_include_directories(windborne_demo_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
-target_link_libraries(windborne_demo_common PUBLIC windborne::cfd ZLIB::ZLIB CLI11::CLI11)
+target_link_libraries(windborne_demo_common PUBLIC windborne::cfd ZLIB::ZLIB CLI11::CLI11 OpenMP::OpenMP_CXX)
 # toml++ is read in config_file.cpp only; no header of ours includes it
 target_link_libraries(windborne_demo_common PRIVATE tomlplusplus::tomlplusplus)
 
@@ -20,19 +45,33 @@ add_custom_target(wb_version
 add_dependencies(windborne_demo_common wb_version)
 target_include_directories(windborne_demo_common PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 
-# One executable per demos/wb_*.cpp.
-file(GLOB WB_DEMO_MAINS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/wb_*.cpp)
-foreach(src ${WB_DEMO_MAINS})
-  get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
+# The tools: one executable per name, built from demos/<name>.cpp into build/bin and installed
+# to <prefix>/bin. A new tool: add its name here (alphabetical order).
+set(WB_TOOLS
+  wb_flight
+  wb_fluid
+  wb_plotcsv
+  wb_scene
+  wb_seedfigs
+  wb_sweep
+)
+foreach(name ${WB_TOOLS})
+  add_executable(${name} ${name}.cpp)
+  wb_target_options(${name})
   target_link_libraries(${name} PRIVATE windborne_demo_common windborne::fluid)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 endforeach()
+install(TARGETS ${WB_TOOLS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT Tools)
 
-# wb_fluid's validation cases register themselves (demos/fluid_cases/*.cpp); they are compiled
-# straight into the executable so that their static registrars are always linked.
-file(GLOB WB_FLUID_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fluid_cases/*.cpp)
-if(TARGET wb_fluid)
-  target_sources(wb_fluid PRIVATE ${WB_FLUID_CASES})
-  target_include_directories(wb_fluid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fluid_cases)
-endif()
+# wb_fluid's validation cases register themselves; they are compiled straight into the executable
+# so that their static registrars are always linked. A new case: add its file here.
+target_sources(wb_fluid PRIVATE
+  fluid_cases/cavity.cpp
+  fluid_cases/cylinder.cpp
+  fluid_cases/falling_plate.cpp
+  fluid_cases/forced_rotation.cpp
+  fluid_cases/plate.cpp
+  fluid_cases/settling_sphere.cpp
+  fluid_cases/taylor_green.cpp
+)
+target_include_directories(wb_fluid PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/fluid_cases)

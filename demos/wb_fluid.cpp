@@ -2,12 +2,15 @@
 //
 //   wb_fluid CASE [--n N] [--re RE] [--dt DT] [--steps K] [--threads T] --out DIR [--key value ...]
 //   wb_fluid --list
+//   wb_fluid --version
 //
 // Cases live in demos/fluid_cases/*.cpp and register themselves (fluid_case.h). Every case writes
-// DIR/summary.json with cells, steps, wall_seconds, ns_per_cell_step, threads and its own figures.
+// DIR/summary.json with cells, steps, wall_seconds, ns_per_cell_step, threads and its own figures,
+// the version and the command line.
 #include "atomic_file.h"
 #include "fluid_case.h"
 #include "process_clock.h"
+#include "provenance.h"
 
 #include <omp.h>
 
@@ -38,7 +41,7 @@ void usage(std::FILE* f)
 {
 	std::fprintf(f,
 		"usage: wb_fluid CASE [--n N] [--re RE] [--dt DT] [--steps K] [--threads T] --out DIR [--key value ...]\n"
-		"       wb_fluid --list\ncases:\n");
+		"       wb_fluid --list\n       wb_fluid --version\ncases:\n");
 	for (const auto& kv : wb::fluid_cases::fluidCaseRegistry())
 		std::fprintf(f, "  %-18s %s\n", kv.first.c_str(), kv.second.help.c_str());
 }
@@ -80,6 +83,11 @@ int main(int argc, char** argv)
 		{
 			usage(argc < 2 ? stderr : stdout);
 			return argc < 2 ? 2 : 0;
+		}
+		if (std::string(argv[1]) == "--version")
+		{
+			std::printf("wb_fluid %s\n", wb::windborneVersion());
+			return 0;
 		}
 		if (std::string(argv[1]) == "--list")
 		{
@@ -163,6 +171,8 @@ int main(int argc, char** argv)
 		out.set("total_seconds", total);
 		const char* policy = std::getenv("OMP_WAIT_POLICY");
 		out.set("omp_wait_policy", policy ? policy : "default");
+		out.set("version", wb::windborneVersion());
+		out.set("command_line", wb::commandLineText(argc, argv));
 		wb::writeFileAtomically(opts.out + "/summary.json", out.json());
 		std::printf("%s", out.json().c_str());
 		return 0;

@@ -1,5 +1,6 @@
 // wb_plotcsv: line plot PNG from columns of CSV files, with the demos' canvas and plot helpers.
 //
+//   wb_plotcsv --version
 //   wb_plotcsv --out FILE.png [--title T] [--xlabel X] [--ylabel Y] [--width 900] [--height 600]
 //              [--xmin A] [--xmax B] [--ymin C] [--ymax D] [--legend tl|tr|bl|br|none]
 //              --series CSV:XCOL:YCOL[:LABEL[:STYLE]]  (repeatable)
@@ -10,6 +11,7 @@
 // (wb::InputError) and exit with 1. The PNG is written atomically.
 #include "canvas.h"
 #include "plot.h"
+#include "provenance.h"
 #include "windborne/errors.h"
 
 #include <algorithm>
@@ -125,9 +127,15 @@ int main(int argc, char** argv)
 			const std::string arg = argv[a];
 			if (arg == "--help" || arg == "-h")
 			{
-				std::printf("usage: wb_plotcsv --out FILE.png [--title T] [--xlabel X] [--ylabel Y] [--width W] [--height H]\n"
+				std::printf("usage: wb_plotcsv --version\n"
+				            "       wb_plotcsv --out FILE.png [--title T] [--xlabel X] [--ylabel Y] [--width W] [--height H]\n"
 				            "       [--xmin A] [--xmax B] [--ymin C] [--ymax D] [--legend tl|tr|bl|br|none]\n"
 				            "       --series CSV:XCOL:YCOL[:LABEL[:line|thick|dashed|points]] (repeatable)\n");
+				return 0;
+			}
+			if (arg == "--version")
+			{
+				std::printf("wb_plotcsv %s\n", wb::windborneVersion());
 				return 0;
 			}
 			if (a + 1 >= argc)

@@ -3,7 +3,8 @@
 // an impact table and a picture rendered through Bullet's btIDebugDraw (demos/common/scene.h,
 // debug_draw_renderer.h).
 //
-// Exit codes: 0 success, 2 bad input or a simulation guard broken (one line on stderr naming the
+// wb_scene --version prints the version and exits.
+// Exit codes: 0 success (also --help, --version), 2 bad input or a simulation guard broken (one line on stderr naming the
 // option, its value and the accepted range), 1 anything unexpected. Every file is written to a
 // temporary and renamed; the files are written only after the whole run succeeded.
 #include <algorithm>
@@ -18,6 +19,7 @@
 #include "canvas.h"
 #include "cli.h"
 #include "debug_draw_renderer.h"
+#include "provenance.h"
 #include "scene.h"
 #include "windborne/errors.h"
 
@@ -386,9 +388,15 @@ int run(int argc, char** argv)
 	cli.option("duration", "S", "simulated time [s], (0, 600] (default 8)");
 	cli.option("dt", "DT", "Bullet step [s], (0, 0.005] (default 0.001)");
 	cli.option("out", "DIR", "existing output directory (default .)");
+	for (int i = 1; i < argc; ++i)
+		if (std::string(argv[i]) == "--version")
+		{
+			std::cout << "wb_scene " << windborneVersion() << "\n";
+			return 0;
+		}
 	if (!cli.parse(argc, argv))
 	{
-		std::cout << cli.usage();
+		std::cout << cli.usage() << "  --version                 print the version and exit\n";
 		return 0;
 	}
 	const std::string model = cli.choice("model", "qs3d", forceModelNames());

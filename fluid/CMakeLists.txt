@@ -1,19 +1,36 @@
 # windborne_fluid: the finite-volume wind solver. It knows nothing of Bullet.
-file(GLOB WB_FLUID_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-if(WB_FLUID_SOURCES)
-  add_library(windborne_fluid ${WB_FLUID_SOURCES})
-else()
-  add_library(windborne_fluid INTERFACE)
-endif()
+# Sources are listed one per line (add a new file in alphabetical order).
+add_library(windborne_fluid
+  src/bodies.cpp
+  src/body_surface.cpp
+  src/boundary.cpp
+  src/checkpoint.cpp
+  src/diagnostics.cpp
+  src/grid.cpp
+  src/ibm.cpp
+  src/ibm_internal_fluid.cpp
+  src/inflow_turbulence.cpp
+  src/io.cpp
+  src/les.cpp
+  src/poisson.cpp
+  src/predictor.cpp
+  src/pvd_series.cpp
+  src/solver.cpp
+  src/stepping.cpp
+  src/volume_fraction.cpp
+  src/vtk.cpp
+)
 add_library(windborne::fluid ALIAS windborne_fluid)
-if(WB_FLUID_SOURCES)
-  target_include_directories(windborne_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-  target_link_libraries(windborne_fluid PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
-    PRIVATE PkgConfig::FFTW3 ${FFTW3_OMP_LIBRARY})
-  # floating-point operations may be evaluated speculatively and sqrt need not set errno (the
-  # selects of the QUICK face values and of the eddy viscosity then vectorise); no value changes:
-  # IEEE results are the same, only trap flags and errno are not kept
+set_target_properties(windborne_fluid PROPERTIES EXPORT_NAME fluid)
+wb_target_options(windborne_fluid)
+target_include_directories(windborne_fluid PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# PUBLIC: Eigen types are in the public headers; OpenMP and FFTW are used inside only
+target_link_libraries(windborne_fluid PUBLIC Eigen3::Eigen
+  PRIVATE OpenMP::OpenMP_CXX PkgConfig::FFTW3 WbFFTW3::omp)
+# floating-point operations may be evaluated speculatively and sqrt need not set errno (the
+# selects of the QUICK face values and of the eddy viscosity then vectorise); no value changes:
+# IEEE results are the same, only trap flags and errno are not kept
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(windborne_fluid PRIVATE -fno-trapping-math -fno-math-errno)
-else()
-  target_include_directories(windborne_fluid INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
 endif()

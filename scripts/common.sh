@@ -24,7 +24,9 @@ wb_install_deps() {
   fi
 }
 
+# wb_build [cmake -D options...]: configures $WB_BUILD (Release unless an option says otherwise)
+# and builds it
 wb_build() {
-  cmake -S "$WB_ROOT" -B "$WB_BUILD" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S "$WB_ROOT" -B "$WB_BUILD" -DCMAKE_BUILD_TYPE=Release "$@" >/dev/null
   cmake --build "$WB_BUILD" -j "$WB_JOBS"
 }

@@ -1,38 +1,147 @@
 include(GoogleTest)
 
-# tests/plugin: one executable, discovered test by test.
-file(GLOB WB_PLUGIN_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/plugin/*.cpp)
-add_executable(plugin_tests ${WB_PLUGIN_TESTS})
+# Labels: every test carries its area (plugin, cfd, fluid, demos, package) and either `fast` or
+# `validation`. `ctest -L fast` is the quick check (under two minutes on 2 cores); `validation`
+# holds the heavy cases (3D flows, long flights); plain `ctest` runs both.
+# wb_add_gtests(target area [VALIDATION pattern...]): discovers the target's tests; those matching
+# one of the gtest patterns (Suite.Name, * allowed) are labelled validation, the others fast.
+function(wb_add_gtests target area)
+  cmake_parse_arguments(ARG "" "" "VALIDATION" ${ARGN})
+  if(ARG_VALIDATION)
+    list(JOIN ARG_VALIDATION ":" heavy)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${heavy}"
+                         PROPERTIES LABELS "${area};fast")
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${heavy}"
+                         PROPERTIES LABELS "${area};validation")
+  else()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${area};fast")
+  endif()
+endfunction()
+
+# One test executable per area; sources are listed one per line (add a new file in alphabetical
+# order, and a heavy test's name to its VALIDATION list).
+
+# tests/plugin: the Bullet extension.
+add_executable(plugin_tests
+  plugin/aero_plugin_bookkeeping_test.cpp
+  plugin/aero_plugin_test.cpp
+  plugin/coefficients_test.cpp
+  plugin/debris_test.cpp
+  plugin/determinism_test.cpp
+  plugin/dimensionless_test.cpp
+  plugin/errors_test.cpp
+  plugin/flight_mode_test.cpp
+  plugin/force_model_test.cpp
+  plugin/gyroscopic_test.cpp
+  plugin/impact_test.cpp
+  plugin/plate_test.cpp
+  plugin/qs1_model_test.cpp
+  plugin/qs2_model_test.cpp
+  plugin/qs3d_model_test.cpp
+  plugin/readme_example_test.cpp
+  plugin/trajectory_test.cpp
+  plugin/wind_field_test.cpp
+)
+wb_target_options(plugin_tests)
 target_include_directories(plugin_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(plugin_tests PRIVATE windborne::plugin GTest::gtest GTest::gtest_main)
-gtest_discover_tests(plugin_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugin)
+wb_add_gtests(plugin_tests plugin)
 
 # tests/cfd: the coupled CFD force model.
-file(GLOB WB_CFD_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cfd/*.cpp)
-add_executable(cfd_tests ${WB_CFD_TESTS})
+add_executable(cfd_tests
+  cfd/aitken_test.cpp
+  cfd/box_follower_test.cpp
+  cfd/cfd_model_test.cpp
+  cfd/fluid_wind_field_test.cpp
+)
+wb_target_options(cfd_tests)
 target_include_directories(cfd_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(cfd_tests PRIVATE windborne::cfd GTest::gtest GTest::gtest_main)
-gtest_discover_tests(cfd_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cfd)
+target_link_libraries(cfd_tests PRIVATE windborne::cfd GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
+wb_add_gtests(cfd_tests cfd VALIDATION
+  CfdFrames.*3d
+)
 
-file(GLOB WB_FLUID_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fluid/*.cpp)
-if(WB_FLUID_TESTS)
-  add_executable(fluid_tests ${WB_FLUID_TESTS})
-  target_link_libraries(fluid_tests PRIVATE windborne::fluid GTest::gtest GTest::gtest_main)
-  gtest_discover_tests(fluid_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS fluid)
-endif()
+# tests/fluid: the wind solver.
+add_executable(fluid_tests
+  fluid/advection_test.cpp
+  fluid/body_surface_test.cpp
+  fluid/boundary_test.cpp
+  fluid/eddy_viscosity_hook_test.cpp
+  fluid/forced_rotation_test.cpp
+  fluid/ibm_solver_test.cpp
+  fluid/ibm_test.cpp
+  fluid/implicit_viscosity_test.cpp
+  fluid/inflow_turbulence_test.cpp
+  fluid/internal_fluid_test.cpp
+  fluid/les_solver_test.cpp
+  fluid/les_test.cpp
+  fluid/projection_test.cpp
+  fluid/pvd_series_test.cpp
+  fluid/solver_test.cpp
+  fluid/taylor_green_test.cpp
+  fluid/volume_fraction_test.cpp
+  fluid/vtk_test.cpp
+)
+wb_target_options(fluid_tests)
+target_link_libraries(fluid_tests PRIVATE windborne::fluid GTest::gtest GTest::gtest_main OpenMP::OpenMP_CXX)
+wb_add_gtests(fluid_tests fluid VALIDATION
+  Checkpoint.RestartBitForBitThreaded
+  ForcedRotation.StripAtL10CentralNoSlipDrivesAtOmegaStar04AndBrakesAt12
+  IbmSolver.CoarseCylinderShedsAtTheRightStrouhalNumber
+  InflowTurbulence.SampledStatisticsMatchTargets
+  InflowTurbulenceInSolver.TurbulenceSurvivesDownstream
+  InternalFluid.AcceleratedSphereGetsTheAddedMassForceInBothModes
+)
 
 # tests/demos: the command-line tools, run as a user would (paths passed in by CMake).
-file(GLOB WB_DEMO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/demos/*.cpp)
-if(WB_DEMO_TESTS AND WB_BUILD_DEMOS)
-  add_executable(demo_tests ${WB_DEMO_TESTS})
+if(WB_BUILD_DEMOS)
+  add_executable(demo_tests
+    demos/body_outline_test.cpp
+    demos/canvas_test.cpp
+    demos/cfd_flight_cli_test.cpp
+    demos/cli11_app_test.cpp
+    demos/cli_test.cpp
+    demos/config_file_test.cpp
+    demos/coupled_cases_test.cpp
+    demos/debug_draw_renderer_test.cpp
+    demos/flight_cli_test.cpp
+    demos/flight_options_test.cpp
+    demos/fluid_cli_test.cpp
+    demos/hinged_rotation_test.cpp
+    demos/json_test.cpp
+    demos/openfoam_case_scripts_test.cpp
+    demos/openfoam_falling_plate_test.cpp
+    demos/plot_test.cpp
+    demos/scene_cli_test.cpp
+    demos/scene_test.cpp
+    demos/seedfigs_test.cpp
+    demos/sweep_test.cpp
+    demos/trajectory_csv_test.cpp
+    demos/vorticity_snapshot_test.cpp
+  )
+  wb_target_options(demo_tests)
   target_link_libraries(demo_tests PRIVATE windborne_demo_common GTest::gtest GTest::gtest_main)
   target_compile_definitions(demo_tests PRIVATE WB_BIN_DIR="${CMAKE_BINARY_DIR}/bin"
                                                 WB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # the tests run these tools as a user would
-  foreach(tool wb_flight wb_sweep wb_scene wb_fluid wb_seedfigs)
-    if(TARGET ${tool})
-      add_dependencies(demo_tests ${tool})
-    endif()
+  foreach(tool ${WB_TOOLS})
+    add_dependencies(demo_tests ${tool})
   endforeach()
-  gtest_discover_tests(demo_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS demos)
+  wb_add_gtests(demo_tests demos VALIDATION
+    CfdFlightCli.SigintWritesACheckpointAndTheRestartFinishesTheFlight
+    CoupledCases.ExplicitCouplingDivergesOnTheSettlingSphereAtSixCellsPerDiameter
+    CoupledCases.SettlingSphereAcceleratesBelowItsAddedMassBound
+    FluidCli.ForcedRotation3d*
+    FluidCli.FreeRotationMovesTowardsTheForcedZero
+  )
 endif()
+
+# tests/consumer: a project built against `cmake --install` of this build (find_package(windborne)).
+add_test(NAME Package.ConsumerBuildsAgainstInstallTree
+         COMMAND ${CMAKE_COMMAND} -DWB_BUILD_DIR=${CMAKE_BINARY_DIR}
+                 -DWB_CONSUMER_SOURCE=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+                 -DWB_WORK=${CMAKE_BINARY_DIR}/consumer -DWB_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+                 -DWB_LIBDIR=${CMAKE_INSTALL_LIBDIR} "-DWB_CXX_FLAGS=${WB_CONSUMER_FLAGS}"
+                 "-DWB_LINK_FLAGS=${WB_CONSUMER_FLAGS}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(Package.ConsumerBuildsAgainstInstallTree PROPERTIES LABELS "package;fast" TIMEOUT 300)

@@ -172,7 +172,7 @@ WB_FLUID_ROW_KERNEL void eddyViscosityRow(const double* U, const double* V, cons
 	const std::ptrdiff_t sy = c.sy, sz = c.sz;
 	const double ix = c.ix, iy = c.iy, iz = c.iz, hx = c.hx, hy = c.hy, hz = c.hz;
 	// out never overlaps the velocities: no run-time alias checks, the loop vectorises
-#pragma GCC ivdep
+WB_IVDEP
 	for (int i = 0; i < nx; ++i)
 	{
 		Gradient3 g{};

@@ -1,6 +1,7 @@
 // windborne fluid: FFT Poisson solver (fluid-benchmarks.md section E: the CaNS route), and the
 // FFT Helmholtz solve of the implicit viscosity.
 #include "poisson.h"
+#include "row_kernel.h"
 
 #include "windborne/fluid/errors.h"
 
@@ -242,7 +243,7 @@ void Poisson::solveLines()
 			double* cur = B + l * st;
 			const double* prev = cur - st;
 			const double* ml = M + l * st;
-#pragma omp simd
+WB_OMP_SIMD()
 			for (int c1 = 0; c1 < n1; ++c1)
 				cur[c1 * s1] = (cur[c1 * s1] * scale - A * prev[c1 * s1]) * ml[c1 * s1];
 		}
@@ -251,7 +252,7 @@ void Poisson::solveLines()
 			double* cur = B + l * st;
 			const double* next = cur + st;
 			const double* ml = M + l * st;
-#pragma omp simd
+WB_OMP_SIMD()
 			for (int c1 = 0; c1 < n1; ++c1)
 				cur[c1 * s1] -= A * ml[c1 * s1] * next[c1 * s1];
 		}

@@ -105,7 +105,7 @@ WB_FLUID_ROW_KERNEL void componentRow(const PredictorArgs& A, const double* cons
 	double* az = ThreeD ? W.az[C].data() + std::size_t(j) * nx : nullptr;
 	double* tz = ThreeD ? W.tz[C].data() + std::size_t(j) * nx : nullptr;
 	// x: the + faces of unknowns i0 - 1 .. nx - 1
-#pragma omp simd
+WB_OMP_SIMD()
 	for (int i = i0 - 1; i < nx; ++i)
 	{
 		ax[i] = advFlux<C == 0, Quick>(Q, Du, i, 1, sq);
@@ -115,7 +115,7 @@ WB_FLUID_ROW_KERNEL void componentRow(const PredictorArgs& A, const double* cons
 	// y and z: the - faces where the row or plane below was not this thread's
 	if (!haveS)
 	{
-#pragma omp simd
+WB_OMP_SIMD()
 		for (int i = i0; i < nx; ++i)
 		{
 			ay[i] = advFlux<C == 1, Quick>(Q, Dv, i - sy, sy, sq);
@@ -125,7 +125,7 @@ WB_FLUID_ROW_KERNEL void componentRow(const PredictorArgs& A, const double* cons
 	}
 	if (ThreeD && !haveB)
 	{
-#pragma omp simd
+WB_OMP_SIMD()
 		for (int i = i0; i < nx; ++i)
 		{
 			az[i] = advFlux<C == 2, Quick>(Q, Dw, i - sz, sz, sq);
@@ -134,7 +134,7 @@ WB_FLUID_ROW_KERNEL void componentRow(const PredictorArgs& A, const double* cons
 		}
 	}
 	// the unknowns: the + faces along y and z replace the - faces in the scratch rows
-#pragma omp simd
+WB_OMP_SIMD()
 	for (int i = i0; i < nx; ++i)
 	{
 		const double aN = advFlux<C == 1, Quick>(Q, Dv, i, sy, sq);

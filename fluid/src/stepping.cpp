@@ -349,7 +349,7 @@ WB_FLUID_ROW_KERNEL void measureRow(const double* U, const double* V, const doub
 {
 	double sr = sigma, nr = nut;
 	int br = bad;
-#pragma omp simd reduction(max : sr, nr) reduction(| : br)
+WB_OMP_SIMD(reduction(max : sr, nr) reduction(| : br))
 	for (int i = 0; i < nx; ++i)
 	{
 		const double au = std::max(std::fabs(U[i]), std::fabs(U[i + 1]));

@@ -118,11 +118,21 @@ double sum(const btMatrix3x3& m)
 // away, so that its fields are in cache when the loop reaches it (a hint: no effect on results).
 constexpr std::size_t kPrefetchAhead = 8;
 
+// GCC/Clang's prefetch builtin; nothing on other compilers
+inline void prefetch(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+	__builtin_prefetch(p);
+#else
+	(void)p;
+#endif
+}
+
 void prefetchRange(const void* begin, const void* end)
 {
 	for (const char* p = static_cast<const char*>(begin); p < static_cast<const char*>(end); p += 64)
-		__builtin_prefetch(p);
-	__builtin_prefetch(static_cast<const char*>(end) - 1);
+		prefetch(p);
+	prefetch(static_cast<const char*>(end) - 1);
 }
 
 // what the state gather reads: the transform and the velocities
@@ -137,7 +147,7 @@ void prefetchState(const btRigidBody* b)
 void prefetchImpulse(const btRigidBody* b)
 {
 	prefetchRange(&b->getInvInertiaTensorWorld(), &b->getInvInertiaDiagLocal() + 1);
-	__builtin_prefetch(&b->getAngularFactor());
+	prefetch(&b->getAngularFactor());
 }
 
 // +0 (not -0)

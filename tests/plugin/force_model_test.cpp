@@ -22,7 +22,7 @@ TEST(ForceModelRegistry, NamesInStableOrder)
 	const std::vector<std::string> names = forceModelNames();
 	ASSERT_GE(names.size(), 4u);
 	EXPECT_EQ(std::vector<std::string>(names.begin(), names.begin() + 4), (std::vector<std::string>{"none", "qs1", "qs2", "qs3d"}));
-	for (const std::string& n : {"none", "qs1", "qs2", "qs3d"})
+	for (const char* n : {"none", "qs1", "qs2", "qs3d"})
 	{
 		const auto m = makeForceModel(n);
 		ASSERT_TRUE(m);

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# The fast tests (ctest -L fast) under AddressSanitizer and UndefinedBehaviorSanitizer, in their own
+# build folder (build-sanitize, or $WB_BUILD): any report fails the run. On 2 cores the build and
+# the tests take about WB_SANITIZE_MINUTES minutes (DEVELOPERS.md, "Sanitizer build").
+WB_BUILD="${WB_BUILD:-$(cd "$(dirname "$0")/.." && pwd)/build-sanitize}"
+source "$(dirname "$0")/common.sh"
+wb_install_deps
+wb_build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWB_SANITIZE=ON -DWB_BUILD_BENCH=OFF
+cd "$WB_BUILD"
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+ctest --output-on-failure -j "$WB_JOBS" --timeout 900 -L fast
