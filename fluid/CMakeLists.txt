@@ -27,7 +27,7 @@ target_include_directories(windborne_fluid PUBLIC $<BUILD_INTERFACE:${CMAKE_CURR
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # PUBLIC: Eigen types are in the public headers; OpenMP and FFTW are used inside only
 target_link_libraries(windborne_fluid PUBLIC Eigen3::Eigen
-  PRIVATE OpenMP::OpenMP_CXX PkgConfig::FFTW3 WbFFTW3::omp)
+  PRIVATE OpenMP::OpenMP_CXX WbFFTW3::omp PkgConfig::FFTW3)
 # floating-point operations may be evaluated speculatively and sqrt need not set errno (the
 # selects of the QUICK face values and of the eddy viscosity then vectorise); no value changes:
 # IEEE results are the same, only trap flags and errno are not kept

@@ -116,6 +116,7 @@ if(WB_BUILD_DEMOS)
     demos/scene_test.cpp
     demos/seedfigs_test.cpp
     demos/sweep_test.cpp
+    demos/tool_version_test.cpp
     demos/trajectory_csv_test.cpp
     demos/vorticity_snapshot_test.cpp
   )
