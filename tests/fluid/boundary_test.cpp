@@ -131,7 +131,9 @@ TEST(SetBoundary, ExchangesAFarFieldFaceForAWallAndRefusesOutflowAndPeriodic)
 	SolverDef p = makeDef(2, 8, 1.0, BcType::Periodic);
 	Solver sp(p);
 	EXPECT_THROW(sp.setBoundary(Face::XMin, ground), InputError);
-	EXPECT_THROW(s.setBoundary(Face::ZMax, BoundaryDef{BcType::Outflow}), InputError);
+	BoundaryDef outflow;
+	outflow.type = BcType::Outflow;
+	EXPECT_THROW(s.setBoundary(Face::ZMax, outflow), InputError);
 }
 
 // A FarField face with no Outflow face in the box has no mass balance: refused at construction.
