@@ -5,17 +5,23 @@ include(GoogleTest)
 # holds the heavy cases (3D flows, long flights); plain `ctest` runs both.
 # wb_add_gtests(target area [VALIDATION pattern...]): discovers the target's tests; those matching
 # one of the gtest patterns (Suite.Name, * allowed) are labelled validation, the others fast.
+# The labels are set by a script ctest reads after the discovered tests (gtest_discover_tests'
+# PROPERTIES cannot carry a list such as "plugin;fast").
 function(wb_add_gtests target area)
   cmake_parse_arguments(ARG "" "" "VALIDATION" ${ARGN})
   if(ARG_VALIDATION)
     list(JOIN ARG_VALIDATION ":" heavy)
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${heavy}"
-                         PROPERTIES LABELS "${area};fast")
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${heavy}"
-                         PROPERTIES LABELS "${area};validation")
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "-${heavy}" TEST_LIST ${target}_fast)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_FILTER "${heavy}" TEST_LIST ${target}_validation)
   else()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${area};fast")
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 TEST_LIST ${target}_fast)
   endif()
+  set(script "${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake")
+  file(WRITE "${script}" "")
+  foreach(kind fast validation)
+    file(APPEND "${script}" "if(${target}_${kind})\n  set_tests_properties(\${${target}_${kind}} PROPERTIES LABELS \"${area};${kind}\")\nendif()\n")
+  endforeach()
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${script}")
 endfunction()
 
 # One test executable per area; sources are listed one per line (add a new file in alphabetical
