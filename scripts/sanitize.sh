@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # The fast tests (ctest -L fast) under AddressSanitizer and UndefinedBehaviorSanitizer, in their own
-# build folder (build-sanitize, or $WB_BUILD): any report fails the run. On 2 cores the build and
-# the tests take about WB_SANITIZE_MINUTES minutes (DEVELOPERS.md, "Sanitizer build").
-WB_BUILD="${WB_BUILD:-$(cd "$(dirname "$0")/.." && pwd)/build-sanitize}"
+# build folder (build-sanitize, or $WB_SANITIZE_BUILD): any report fails the run. Its cost on 2 cores is in
+# DEVELOPERS.md, "Sanitizer build".
+WB_BUILD="${WB_SANITIZE_BUILD:-$(cd "$(dirname "$0")/.." && pwd)/build-sanitize}"
 source "$(dirname "$0")/common.sh"
 wb_install_deps
 wb_build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWB_SANITIZE=ON -DWB_BUILD_BENCH=OFF
