@@ -199,8 +199,13 @@ AeroPlugin::AeroPlugin(const AeroPluginDef& def) : m_def(def)
 AeroPlugin::~AeroPlugin()
 {
 	uninstall();
-	while (!m_entries.empty())
-		removeBody(m_entries.back()->body);
+	// the bodies are not ours and may already be destroyed: the models forget them, the bodies
+	// are not touched
+	for (Entry* e : m_entries)
+	{
+		e->model->removeBody(e->id);
+		delete e;
+	}
 }
 
 int AeroPlugin::addBody(btRigidBody* body, const PlateGeometry& geometry, ForceModel* model)

@@ -138,7 +138,7 @@ TEST(AeroPluginBookkeeping, HugeFiniteStateIsNotAnError)
 	AeroPluginDef def;
 	def.wind = &still;
 	def.model = &model;
-	Plate p(plateAt(btVector3(0, 0, 0)));  // outlives the plugin (its destructor restores the body)
+	Plate p(plateAt(btVector3(0, 0, 0)));
 	AeroPlugin plugin(def);                // driven by hand: no world needed for applyAerodynamics
 	plugin.addPlate(p);
 	btTransform X = p.body()->getCenterOfMassTransform();
@@ -251,6 +251,34 @@ TEST(AeroPluginBookkeeping, LargeQsBatchMatchesSingleBodyLoads)
 	}
 	EXPECT_EQ(mismatches, 0);
 	EXPECT_GT(loads[1].F_W.length(), 0.0);  // not trivially zero
+}
+
+// The plugin does not own its bodies: destroyed after a body (the README's declaration order)
+// it leaves the memory alone (the sanitizer build checks that), and a body that outlives it keeps
+// the state the plugin gave it; removeBody() is what restores a body.
+TEST(AeroPluginBookkeeping, DestructorLeavesBodiesAloneAndRemoveBodyRestores)
+{
+	test::ZeroLoadModel model;
+	test::ConstantWind still;
+	AeroPluginDef def;
+	def.wind = &still;
+	def.model = &model;
+	Plate kept(plateAt(btVector3(0, 5, 0))), removed(plateAt(btVector3(2, 5, 0)));
+	const int activation = removed.body()->getActivationState();
+	ASSERT_NE(activation, DISABLE_DEACTIVATION);
+	{
+		AeroPlugin plugin(def);
+		plugin.addPlate(kept);
+		plugin.addPlate(removed);
+		{
+			Plate gone(plateAt(btVector3(4, 5, 0)));
+			plugin.addPlate(gone);
+		}  // destroyed while registered: the plugin must not touch it again
+		EXPECT_EQ(kept.body()->getActivationState(), DISABLE_DEACTIVATION);
+		plugin.removeBody(removed.body());
+		EXPECT_EQ(removed.body()->getActivationState(), activation);
+	}
+	EXPECT_EQ(kept.body()->getActivationState(), DISABLE_DEACTIVATION);
 }
 
 }  // namespace

@@ -90,6 +90,8 @@ public:
 	BT_DECLARE_ALIGNED_ALLOCATOR();
 
 	explicit AeroPlugin(const AeroPluginDef& def);  // validates, throws wb::InputError
+	// Uninstalls and forgets the registered bodies without touching them (they may be destroyed
+	// first); removeBody() restores a body that lives on.
 	~AeroPlugin() override;
 
 	// Registers a body (non-owning). model == nullptr uses the plugin's default model. Returns the
