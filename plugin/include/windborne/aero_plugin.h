@@ -90,14 +90,12 @@ public:
 	BT_DECLARE_ALIGNED_ALLOCATOR();
 
 	explicit AeroPlugin(const AeroPluginDef& def);  // validates, throws wb::InputError
-	// Uninstalls and forgets the registered bodies without touching them (they may be destroyed
-	// first); removeBody() restores a body that lives on.
-	~AeroPlugin() override;
+	~AeroPlugin() override;  // uninstalls; forgets the bodies untouched (they may be gone first)
 
 	// Registers a body (non-owning). model == nullptr uses the plugin's default model. Returns the
 	// body's index. Sets DISABLE_DEACTIVATION, the gyroscopic treatment and planar factors (a
 	// planar model needs the body already in planar motion: v_z = 0, w_x = w_y = 0, span along
-	// +Z; else InputError). removeBody restores the body's flags, factors and activation state;
+	// +Z; else InputError). removeBody (not the destructor) restores flags, factors, activation;
 	// the indices of later bodies shift down by one (AeroBody::id stays stable).
 	// The model's addBody() is called with the body's shape, mass properties, state and allowed
 	// motion (AeroBodyDef); a model that refuses the shape throws InputError and nothing changes.
