@@ -264,21 +264,24 @@ TEST(AeroPluginBookkeeping, DestructorLeavesBodiesAloneAndRemoveBodyRestores)
 	def.wind = &still;
 	def.model = &model;
 	Plate kept(plateAt(btVector3(0, 5, 0))), removed(plateAt(btVector3(2, 5, 0)));
-	const int activation = removed.body()->getActivationState();
-	ASSERT_NE(activation, DISABLE_DEACTIVATION);
+	// a plate comes with Bullet's implicit gyroscopic flag; the plugin (TorqueFreeRk4) clears it
+	const int flags = removed.body()->getFlags();
+	ASSERT_NE(flags & BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY, 0);
+	int pluginFlags = 0;
 	{
 		AeroPlugin plugin(def);
 		plugin.addPlate(kept);
 		plugin.addPlate(removed);
+		pluginFlags = kept.body()->getFlags();
+		EXPECT_NE(pluginFlags, flags);
 		{
 			Plate gone(plateAt(btVector3(4, 5, 0)));
 			plugin.addPlate(gone);
 		}  // destroyed while registered: the plugin must not touch it again
-		EXPECT_EQ(kept.body()->getActivationState(), DISABLE_DEACTIVATION);
 		plugin.removeBody(removed.body());
-		EXPECT_EQ(removed.body()->getActivationState(), activation);
+		EXPECT_EQ(removed.body()->getFlags(), flags);
 	}
-	EXPECT_EQ(kept.body()->getActivationState(), DISABLE_DEACTIVATION);
+	EXPECT_EQ(kept.body()->getFlags(), pluginFlags);
 }
 
 }  // namespace
