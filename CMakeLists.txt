@@ -26,12 +26,14 @@ option(WB_BUILD_BENCH "Build bench/" ${WB_TOP_LEVEL})
 option(WB_FUZZ "Build the fuzz targets of fuzz/ (needs clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
 include(WindborneDeps)
 
 # The Python module (python/): on when pybind11 and the Python headers are found (WindborneDeps).
 option(WB_BUILD_PYTHON "Build the windborne Python module into build/python/" ${WB_PYTHON_FOUND})
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# warnings per target (wb_target_options), WB_WARNINGS_AS_ERRORS, WB_SANITIZE
+include(WbTargetOptions)
 
 # fuzzing: every library is built with the fuzzer's coverage and the sanitizers
 if(WB_FUZZ)
@@ -45,6 +47,8 @@ endif()
 add_subdirectory(fluid)
 add_subdirectory(plugin)
 add_subdirectory(cfd)
+# cmake --install: libraries, public headers, windborneConfig.cmake (find_package(windborne))
+include(WindborneInstall)
 if(WB_BUILD_DEMOS)
   add_subdirectory(demos)
 endif()

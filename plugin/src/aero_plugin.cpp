@@ -118,11 +118,21 @@ double sum(const btMatrix3x3& m)
 // away, so that its fields are in cache when the loop reaches it (a hint: no effect on results).
 constexpr std::size_t kPrefetchAhead = 8;
 
+// GCC/Clang's prefetch builtin; nothing on other compilers
+inline void prefetch(const void* p)
+{
+#if defined(__GNUC__) || defined(__clang__)
+	__builtin_prefetch(p);
+#else
+	(void)p;
+#endif
+}
+
 void prefetchRange(const void* begin, const void* end)
 {
 	for (const char* p = static_cast<const char*>(begin); p < static_cast<const char*>(end); p += 64)
-		__builtin_prefetch(p);
-	__builtin_prefetch(static_cast<const char*>(end) - 1);
+		prefetch(p);
+	prefetch(static_cast<const char*>(end) - 1);
 }
 
 // what the state gather reads: the transform and the velocities
@@ -137,7 +147,7 @@ void prefetchState(const btRigidBody* b)
 void prefetchImpulse(const btRigidBody* b)
 {
 	prefetchRange(&b->getInvInertiaTensorWorld(), &b->getInvInertiaDiagLocal() + 1);
-	__builtin_prefetch(&b->getAngularFactor());
+	prefetch(&b->getAngularFactor());
 }
 
 // +0 (not -0)
@@ -189,8 +199,13 @@ AeroPlugin::AeroPlugin(const AeroPluginDef& def) : m_def(def)
 AeroPlugin::~AeroPlugin()
 {
 	uninstall();
-	while (!m_entries.empty())
-		removeBody(m_entries.back()->body);
+	// the bodies are not ours and may already be destroyed: the models forget them, the bodies
+	// are not touched
+	for (Entry* e : m_entries)
+	{
+		e->model->removeBody(e->id);
+		delete e;
+	}
 }
 
 int AeroPlugin::addBody(btRigidBody* body, const PlateGeometry& geometry, ForceModel* model)
