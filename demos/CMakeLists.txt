@@ -31,7 +31,6 @@ add_library(windborne_demo_common
   common/scene.cpp
   common/scene_config.cpp
   common/seed_figures.cpp
-  common/spectrum.cpp
   common/sweep_flights.cpp
   common/trajectory_csv.cpp
   common/vorticity_snapshot.cpp

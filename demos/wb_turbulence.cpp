@@ -15,7 +15,7 @@
 #include "cli11_app.h"
 #include "plot.h"
 #include "provenance.h"
-#include "spectrum.h"
+#include "windborne/fluid/spectrum.h"
 #include "windborne/cfd/turbulent_wind.h"
 #include "windborne/errors.h"
 
@@ -103,7 +103,7 @@ int run(int argc, char** argv)
 	}
 
 	// the spectrum in reduced form, and the band averages over the inertial range
-	const std::vector<double> S = welchSpectrum(u, dt, std::size_t(segment));
+	const std::vector<double> S = wb::fluid::welchSpectrum(u, dt, std::size_t(segment));
 	const double dn = 1.0 / (double(segment) * dt);
 	std::ostringstream csv;
 	csv << "# wb_turbulence " << windborneVersion() << ": one-sided spectrum of u at y = " << height << " m, U = " << U

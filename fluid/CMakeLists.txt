@@ -16,6 +16,7 @@ add_library(windborne_fluid
   src/predictor.cpp
   src/pvd_series.cpp
   src/solver.cpp
+  src/spectrum.cpp
   src/stepping.cpp
   src/volume_fraction.cpp
   src/vtk.cpp

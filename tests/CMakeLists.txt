@@ -87,6 +87,7 @@ add_executable(fluid_tests
   fluid/projection_test.cpp
   fluid/pvd_series_test.cpp
   fluid/solver_test.cpp
+  fluid/spectrum_test.cpp
   fluid/taylor_green_test.cpp
   fluid/volume_fraction_test.cpp
   fluid/vtk_test.cpp
@@ -135,7 +136,6 @@ if(WB_BUILD_DEMOS)
     demos/scene_test.cpp
     demos/scene_wake_test.cpp
     demos/seedfigs_test.cpp
-    demos/spectrum_test.cpp
     demos/sweep_test.cpp
     demos/tool_version_test.cpp
     demos/trajectory_csv_test.cpp

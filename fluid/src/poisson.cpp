@@ -14,13 +14,13 @@
 
 namespace wb::fluid {
 
-namespace {
-
 std::mutex& planMutex()
 {
 	static std::mutex m;
 	return m;
 }
+
+namespace {
 
 void initThreads()
 {

@@ -6,10 +6,14 @@
 #ifndef WINDBORNE_FLUID_SRC_POISSON_H
 #define WINDBORNE_FLUID_SRC_POISSON_H
 
+#include <mutex>
 #include <string>
 #include <vector>
 
 namespace wb::fluid {
+
+// FFTW's planner is not thread-safe: every plan in the library is made and destroyed under this lock.
+std::mutex& planMutex();
 
 // An FFTW plan pair (forward, backward) on one real buffer and, for the r2c/c2r transforms, a
 // complex spectrum. Owns all four; they are made and destroyed under the one planner lock.

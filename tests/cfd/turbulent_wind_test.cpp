@@ -6,11 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <complex>
 #include <string>
 #include <vector>
 
 #include "windborne/errors.h"
+#include "windborne/fluid/spectrum.h"
 
 namespace wb::cfd {
 namespace {
@@ -27,57 +27,6 @@ TurbulentWindDef baseDef()
 	d.lateral_ratio = 0.78;
 	d.seed = 7;
 	return d;
-}
-
-// in-place radix-2 FFT (n a power of two)
-void fft(std::vector<std::complex<double>>& a)
-{
-	const std::size_t n = a.size();
-	for (std::size_t i = 1, j = 0; i < n; ++i)
-	{
-		std::size_t bit = n >> 1;
-		for (; j & bit; bit >>= 1) j ^= bit;
-		j ^= bit;
-		if (i < j) std::swap(a[i], a[j]);
-	}
-	for (std::size_t len = 2; len <= n; len <<= 1)
-	{
-		const std::complex<double> w(std::cos(-2 * kPi / len), std::sin(-2 * kPi / len));
-		for (std::size_t i = 0; i < n; i += len)
-		{
-			std::complex<double> wk(1, 0);
-			for (std::size_t k = 0; k < len / 2; ++k, wk *= w)
-			{
-				const std::complex<double> u = a[i + k], v = a[i + k + len / 2] * wk;
-				a[i + k] = u + v;
-				a[i + k + len / 2] = u - v;
-			}
-		}
-	}
-}
-
-// one-sided Welch spectrum S(n) [m^2/s^2/Hz] of x sampled at dt [s]: Hann-windowed segments of m
-// samples, half overlap; S[k] at n = k / (m dt)
-std::vector<double> welch(const std::vector<double>& x, double dt, std::size_t m)
-{
-	std::vector<double> S(m / 2 + 1, 0.0), w(m);
-	double w2 = 0;
-	for (std::size_t i = 0; i < m; ++i)
-	{
-		w[i] = 0.5 - 0.5 * std::cos(2 * kPi * i / m);
-		w2 += w[i] * w[i];
-	}
-	int segments = 0;
-	for (std::size_t s = 0; s + m <= x.size(); s += m / 2, ++segments)
-	{
-		std::vector<std::complex<double>> a(m);
-		for (std::size_t i = 0; i < m; ++i) a[i] = w[i] * x[s + i];
-		fft(a);
-		for (std::size_t k = 0; k <= m / 2; ++k)
-			S[k] += ((k == 0 || k == m / 2) ? 1.0 : 2.0) * std::norm(a[k]) * dt / w2;
-	}
-	for (double& v : S) v /= segments;
-	return S;
 }
 
 // the von Karman one-sided longitudinal spectrum, S(n) = 4 sigma^2 L/U / (1 + (2 pi n a / U)^2)^(5/6)
@@ -133,7 +82,7 @@ TEST(TurbulentWind, SpectrumAtAPointMatchesVonKarmanInInertialRange)
 	std::vector<double> u(n);
 	const btVector3 x(0.0, 10.0, 0.0);
 	for (std::size_t i = 0; i < n; ++i) u[i] = wind.velocityAt(i * dt, x).x() - U;
-	const std::vector<double> S = welch(u, dt, m);
+	const std::vector<double> S = fluid::welchSpectrum(u, dt, m);
 	const double dn = 1.0 / (m * dt);
 	for (double lo : {0.5, 1.5})
 	{
