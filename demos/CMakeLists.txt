@@ -101,6 +101,7 @@ if(WB_VIEWER)
   add_library(windborne_view
     common/view_apng.cpp
     common/view_headless.cpp
+    common/view_live.cpp
     common/view_render.cpp
     common/view_replay.cpp
     common/view_window.cpp

@@ -1,6 +1,7 @@
-// wb_view: replays a trajectory CSV (wb_flight, wb_sweep) or a wb_scene output folder in 3D:
-// an interactive OpenGL window (demos/common/view_window.h), or with --headless N PNG frames and
-// an animated PNG rendered offscreen by the same renderer (EGL, Mesa; no display needed).
+// wb_view: replays a trajectory CSV (wb_flight, wb_sweep) or a wb_scene output folder in 3D, or
+// runs a scene file (.toml, wb_scene --config's format) live: an interactive OpenGL window
+// (demos/common/view_window.h), or with --headless N PNG frames and an animated PNG rendered
+// offscreen by the same renderer (EGL, Mesa; no display needed).
 //
 // Exit codes: 0 success (also --help, --version), 2 bad input (one line on stderr naming the
 // option or file, the value and the accepted range), 1 anything unexpected. Headless output is
@@ -19,6 +20,7 @@
 #include "provenance.h"
 #include "view_apng.h"
 #include "view_headless.h"
+#include "view_live.h"
 #include "view_render.h"
 #include "view_replay.h"
 #include "view_window.h"
@@ -47,17 +49,42 @@ bool exists(const std::string& path)
 	return ::stat(path.c_str(), &st) == 0;
 }
 
-// renders the frames in memory, then writes frame_0000.png ... and animation.png into o.out
-void writeFrames(const Replay& replay, const OrbitCamera& camera, const ViewOptions& o)
+bool isSceneFile(const std::string& path)
+{
+	return path.size() > 5 && path.compare(path.size() - 5, 5, ".toml") == 0;
+}
+
+OrbitCamera fittedCamera(const Replay& replay, const ViewOptions& o)
+{
+	OrbitCamera camera = fitOrbitCamera(replay, double(o.width) / double(o.height), o.yaw, o.pitch);
+	camera.distance *= o.zoom;
+	return camera;
+}
+
+// renders the frames in memory, then writes frame_0000.png ... and animation.png into o.out.
+// A recorded replay: frames evenly spaced over its times, one camera. A live scene: frame k at
+// t = k / fps, the scene stepped to t and the camera fitted to what has flown so far.
+void writeFrames(const Replay& replay, LiveScene* live, const ViewOptions& o)
 {
 	HeadlessGl gl(int(o.width), int(o.height));
 	ReplayRenderer renderer(replay);
+	const OrbitCamera recordedCamera = fittedCamera(replay, o);
 	std::vector<std::string> pngs;
 	std::vector<Canvas> animation;
 	for (long k = 0; k < o.frames; ++k)
 	{
-		const double t = o.frames == 1 ? replay.t_end
-		                               : replay.t_begin + (replay.t_end - replay.t_begin) * double(k) / double(o.frames - 1);
+		double t;
+		OrbitCamera camera = recordedCamera;
+		if (live)
+		{
+			t = double(k) / double(o.fps);
+			live->advanceTo(t);
+			renderer.refit();
+			camera = fittedCamera(replay, o);
+		}
+		else
+			t = o.frames == 1 ? replay.t_end
+			                  : replay.t_begin + (replay.t_end - replay.t_begin) * double(k) / double(o.frames - 1);
 		renderer.draw(t, camera, gl.width(), gl.height());
 		Canvas frame = gl.read();
 		char label[64];
@@ -80,20 +107,22 @@ void writeFrames(const Replay& replay, const OrbitCamera& camera, const ViewOpti
 		writeFileAtomically(o.out + name, pngs[k]);
 	}
 	writeFileAtomically(o.out + "/animation.png", apng);
-	std::cout << "wb_view: " << pngs.size() << " frames of " << replay.source << " (t = " << replay.t_begin << " to "
-	          << replay.t_end << " s, " << gl.renderer() << ") and animation.png written to " << o.out << "\n";
+	const double t_last = live ? double(o.frames - 1) / double(o.fps) : replay.t_end;
+	std::cout << "wb_view: " << pngs.size() << " frames of " << replay.source << (live ? " run live" : "") << " (t = "
+	          << replay.t_begin << " to " << t_last << " s, " << gl.renderer() << ") and animation.png written to " << o.out << "\n";
 }
 
 int run(int argc, char** argv)
 {
-	CLI::App app("Replays a trajectory CSV (wb_flight, wb_sweep) or a wb_scene output folder in 3D: an interactive\n"
-	             "window, or with --headless N PNG frames and an animated PNG, rendered offscreen with no display.\n"
+	CLI::App app("Replays a trajectory CSV (wb_flight, wb_sweep) or a wb_scene output folder in 3D, or runs a scene\n"
+	             "file (.toml, as wb_scene --config) live: an interactive window, or with --headless N PNG frames and\n"
+	             "an animated PNG, rendered offscreen with no display.\n"
 	             "Mouse: left drag orbit, right drag pan, wheel zoom, click the time bar to seek. Keys: space pause,\n"
 	             "arrows step / speed, Home/End, R camera, Q quit. Bad input exits with status 2.",
 	             "wb_view");
 	setupToolApp(app, std::string("wb_view ") + windborneVersion());
 	ViewOptions o;
-	app.add_option("INPUT", o.input, "trajectory CSV or wb_scene output folder (with scene.json)")->required();
+	app.add_option("INPUT", o.input, "trajectory CSV, wb_scene output folder (with scene.json) or scene file (.toml, run live)")->required();
 	Cli11Options options(app);
 	options.group("Picture", "");
 	options.vector({"plate", "", "L,W,T", "m", "plate length, width and thickness of a trajectory CSV",
@@ -110,25 +139,40 @@ int run(int argc, char** argv)
 	options.text({"out", "", "DIR", "", "headless output folder (created if missing; its parent must exist)",
 	              "frame_0000.png ... and animation.png (animated PNG)"},
 	             o.out);
-	options.integer({"frames", "", "N", "", "headless frames, evenly spaced from the first to the last recorded time"}, o.frames,
-	                1, 2000);
-	options.integer({"fps", "", "N", "1/s", "frames per second of the animation"}, o.fps, 1, 100);
+	options.integer({"frames", "", "N", "", "headless frames, evenly spaced from the first to the last recorded time",
+	                 "a scene file: frame k at t = k / fps, (N - 1) / fps at most the file's duration"},
+	                o.frames, 1, 2000);
+	options.integer({"fps", "", "N", "1/s", "frames per second of the animation (a scene file: also of simulated time)"},
+	                o.fps, 1, 100);
 	if (!parseToolCommandLine(app, argc, argv, std::cout)) return 0;
 	if (o.headless && o.out.empty()) throw InputError("--headless needs --out DIR: the folder the frames are written to");
 	if (!o.headless && !o.out.empty()) throw InputError("--out = '" + o.out + "' is only used with --headless");
-	if (!exists(o.input)) throw InputError("INPUT = '" + o.input + "' does not exist: must be a trajectory CSV or a wb_scene output folder");
+	if (!exists(o.input))
+		throw InputError("INPUT = '" + o.input + "' does not exist: must be a trajectory CSV, a wb_scene output folder or a scene file (.toml)");
+
+	if (isSceneFile(o.input))
+	{
+		LiveScene live(o.input);
+		if (o.headless && double(o.frames - 1) / double(o.fps) > live.duration() + 1e-9)
+			throw InputError("--frames = " + std::to_string(o.frames) + " at --fps = " + std::to_string(o.fps) + " spans " +
+			                 formatNumber(double(o.frames - 1) / double(o.fps)) + " s: must be at most the scene's duration, " +
+			                 formatNumber(live.duration()) + " s ((frames - 1) / fps)");
+		if (o.headless)
+			writeFrames(live.replay(), &live, o);
+		else
+			runLiveWindow(live, fittedCamera(live.replay(), o), int(o.width), int(o.height));
+		return 0;
+	}
 
 	PlateGeometry plate;
 	plate.length = o.plate[0];
 	plate.width = o.plate[1];
 	plate.thickness = o.plate[2];
 	const Replay replay = loadReplay(o.input, plate);
-	OrbitCamera camera = fitOrbitCamera(replay, double(o.width) / double(o.height), o.yaw, o.pitch);
-	camera.distance *= o.zoom;
 	if (o.headless)
-		writeFrames(replay, camera, o);
+		writeFrames(replay, nullptr, o);
 	else
-		runViewerWindow(replay, camera, int(o.width), int(o.height));
+		runViewerWindow(replay, fittedCamera(replay, o), int(o.width), int(o.height));
 	return 0;
 }
 

@@ -166,6 +166,7 @@ if(TARGET windborne_view)
   add_executable(view_tests
     demos/view_apng_test.cpp
     demos/view_cli_test.cpp
+    demos/view_live_test.cpp
     demos/view_render_test.cpp
     demos/view_replay_test.cpp
   )

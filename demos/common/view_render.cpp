@@ -248,8 +248,7 @@ struct ReplayRenderer::Objects
 ReplayRenderer::ReplayRenderer(const Replay& replay, ViewStyle style)
     : m_replay(replay), m_style(style), m_objects(std::make_unique<Objects>())
 {
-	contentBounds(replay, m_lo, m_hi);
-	m_size = (m_hi - m_lo).length();
+	refit();
 	for (const BuildingDef& b : replay.buildings)
 		m_objects->add(0.5 * b.size, btTransform(btQuaternion::getIdentity(), b.center_W), m_objects->buildings);
 	for (const ReplayBody& body : replay.bodies)
@@ -262,6 +261,12 @@ ReplayRenderer::ReplayRenderer(const Replay& replay, ViewStyle style)
 }
 
 ReplayRenderer::~ReplayRenderer() = default;
+
+void ReplayRenderer::refit()
+{
+	contentBounds(m_replay, m_lo, m_hi);
+	m_size = (m_hi - m_lo).length();
+}
 
 void ReplayRenderer::posePlates(double t)
 {

@@ -105,6 +105,9 @@ public:
 
 	// the whole picture at time t [s] into the current context's w x h viewport
 	void draw(double t, const OrbitCamera& camera, int width, int height);
+	// recomputes the content bounds (ground, grid, clip planes) from the replay's rows, for a
+	// replay whose rows grow (a live scene)
+	void refit();
 	// the matrices draw() used last
 	const ViewMatrices& matrices() const { return m_matrices; }
 	// a length that bounds the content [m] (camera fitting, clip planes)

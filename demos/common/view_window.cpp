@@ -16,6 +16,7 @@ namespace {
 struct ViewerState
 {
 	const Replay* replay = nullptr;
+	LiveScene* live = nullptr;  // a scene run live, or nullptr for a recorded replay
 	OrbitCamera camera, home;
 	double t = 0;
 	double speed = 1;      // simulated seconds per wall second
@@ -57,14 +58,14 @@ void onKey(GLFWwindow* w, int key, int, int action, int mods)
 	case GLFW_KEY_ESCAPE:
 	case GLFW_KEY_Q: glfwSetWindowShouldClose(w, GLFW_TRUE); break;
 	case GLFW_KEY_SPACE:
-		if (!s.paused || s.t < r.t_end) s.paused = !s.paused;
+		if (!s.paused || s.t < r.t_end || s.live) s.paused = !s.paused;
 		else
 		{
 			s.t = r.t_begin;  // play again from the start
 			s.paused = false;
 		}
 		break;
-	case GLFW_KEY_RIGHT: s.paused = true; s.t = stepTime(r, s.t, +1); break;
+	case GLFW_KEY_RIGHT: s.paused = true; s.t = s.live ? s.t + s.live->recordInterval() : stepTime(r, s.t, +1); break;
 	case GLFW_KEY_LEFT: s.paused = true; s.t = stepTime(r, s.t, -1); break;
 	case GLFW_KEY_UP: s.speed = std::min(64.0, 2 * s.speed); break;
 	case GLFW_KEY_DOWN: s.speed = std::max(1.0 / 64, 0.5 * s.speed); break;
@@ -139,7 +140,9 @@ struct GlfwSession
 
 }  // namespace
 
-void runViewerWindow(const Replay& replay, const OrbitCamera& camera, int width, int height)
+namespace {
+
+void runWindow(const Replay& replay, LiveScene* live, const OrbitCamera& camera, int width, int height)
 {
 	GlfwSession session;
 	glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
@@ -151,6 +154,7 @@ void runViewerWindow(const Replay& replay, const OrbitCamera& camera, int width,
 	glfwSwapInterval(1);
 	ViewerState s;
 	s.replay = &replay;
+	s.live = live;
 	s.camera = s.home = camera;
 	s.t = replay.t_begin;
 	glfwSetWindowUserPointer(window, &s);
@@ -164,7 +168,8 @@ void runViewerWindow(const Replay& replay, const OrbitCamera& camera, int width,
 	while (!glfwWindowShouldClose(window))
 	{
 		const double now = glfwGetTime();
-		if (!s.paused && !s.seeking) s.t += s.speed * (now - wall);
+		const double elapsed = live ? std::min(0.1, now - wall) : now - wall;
+		if (!s.paused && !s.seeking) s.t += s.speed * elapsed;
 		wall = now;
 		if (s.t >= replay.t_end)
 		{
@@ -172,11 +177,18 @@ void runViewerWindow(const Replay& replay, const OrbitCamera& camera, int width,
 			s.paused = true;
 		}
 		s.t = std::max(s.t, replay.t_begin);
+		if (live)
+		{
+			// the simulation only runs forward
+			s.t = std::max(s.t, live->time());
+			live->advanceTo(s.t);
+			renderer.refit();
+		}
 		glfwGetFramebufferSize(window, &s.width, &s.height);
 		renderer.draw(s.t, s.camera, std::max(1, s.width), std::max(1, s.height));
 		char buf[400];
-		std::snprintf(buf, sizeof buf, "wb_view: %s   t = %.3f s of %.3f s   speed x%g%s", replay.source.c_str(), s.t,
-		              replay.t_end, s.speed, s.paused ? "   [paused]" : "");
+		std::snprintf(buf, sizeof buf, "wb_view: %s   t = %.3f s of %.3f s   speed x%g%s%s", replay.source.c_str(), s.t,
+		              replay.t_end, s.speed, live ? "   live" : "", s.paused ? "   [paused]" : "");
 		if (title != buf)
 		{
 			title = buf;
@@ -186,6 +198,18 @@ void runViewerWindow(const Replay& replay, const OrbitCamera& camera, int width,
 		glfwPollEvents();
 	}
 	glfwDestroyWindow(window);
+}
+
+}  // namespace
+
+void runViewerWindow(const Replay& replay, const OrbitCamera& camera, int width, int height)
+{
+	runWindow(replay, nullptr, camera, width, height);
+}
+
+void runLiveWindow(LiveScene& live, const OrbitCamera& camera, int width, int height)
+{
+	runWindow(live.replay(), &live, camera, width, height);
 }
 
 }  // namespace wb
