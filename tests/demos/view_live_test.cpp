@@ -9,7 +9,9 @@
 #include <fstream>
 
 #include "png_decode.h"
+#include "scene_config.h"
 #include "tool_runner.h"
+#include "view_live.h"
 
 namespace wb {
 namespace {
@@ -69,6 +71,49 @@ int largestChannelDifference(const DecodedPng& a, const DecodedPng& b, long& pix
 		pixelsDiffering += d > 0;
 	}
 	return worst;
+}
+
+TEST(ViewLiveScene, RowsAreTheSceneRecordedRowsThenTheBulletStateNow)
+{
+	TempDir dir("view_live");
+	writeText(dir.file("scene.toml"), kScene);
+	LiveScene live(dir.file("scene.toml"));
+	ASSERT_EQ(live.replay().bodies.size(), 2u);
+	EXPECT_EQ(live.replay().t_end, 0.6);
+	EXPECT_DOUBLE_EQ(live.recordInterval(), 0.005);
+	live.advanceTo(0.1);
+	live.advanceTo(0.303);  // between two recorded rows
+	live.advanceTo(0.2);    // never backwards
+	EXPECT_NEAR(live.time(), 0.303, 1e-12);
+
+	// the same scene stepped on its own
+	Scene scene(readSceneConfig(dir.file("scene.toml")).def);
+	scene.runUntil(0.303);
+	for (int i = 0; i < 2; ++i)
+	{
+		const std::vector<FlightRow>& rows = live.replay().bodies[std::size_t(i)].rows;
+		const std::vector<TrajectoryRow>& recorded = scene.trajectory(i);
+		ASSERT_EQ(rows.size(), recorded.size() + 1) << i;
+		for (std::size_t k = 0; k < recorded.size(); ++k)
+		{
+			EXPECT_EQ(rows[k].t, recorded[k].t);
+			EXPECT_EQ(rows[k].x_WP, recorded[k].x_WP) << i << " row " << k;
+			EXPECT_EQ(rows[k].q_WP, recorded[k].q_WP) << i << " row " << k;
+		}
+		const btTransform& X = scene.plate(i).body()->getCenterOfMassTransform();
+		EXPECT_EQ(rows.back().t, scene.time());
+		EXPECT_EQ(rows.back().x_WP, X.getOrigin());
+		EXPECT_GT((rows.back().x_WP - rows.front().x_WP).length(), 0.1);  // it has flown
+	}
+}
+
+TEST(ViewLiveScene, StopsAtTheFileDuration)
+{
+	TempDir dir("view_live");
+	writeText(dir.file("scene.toml"), kScene);
+	LiveScene live(dir.file("scene.toml"));
+	live.advanceTo(5.0);
+	EXPECT_NEAR(live.time(), 0.6, 1e-12);
 }
 
 class ViewLive : public ::testing::Test
