@@ -162,8 +162,8 @@ CfdAeroModel::Box::Box(const CfdModelDef& d, const AeroBodyDef& b)
 			{
 				// low start: the box stands on the ground from the beginning
 				onGround = true;
-				sdef.frame_position_W.y = anchor.y();
-				sdef.frame.velocity_W.y = 0.0;
+				sdef.frame_position_W.y() = anchor.y();
+				sdef.frame.velocity_W.y() = 0.0;
 				if (x0.y() + radius + 2.5 * h >= def.box.y() * L)
 					throw InputError("--box = " + vec(def.box) + " (body lengths) is out of range for " + b.name +
 					                 ": standing on the ground, its height " + num(def.box.y() * L) + " m does not reach above the body at y = " +
@@ -174,7 +174,7 @@ CfdAeroModel::Box::Box(const CfdModelDef& d, const AeroBodyDef& b)
 	else
 	{
 		sdef.frame_position_W = toVec3(def.box_origin_W);
-		if (dim == 2) sdef.frame_position_W.z = 0.0;
+		if (dim == 2) sdef.frame_position_W.z() = 0.0;
 	}
 
 	// faces
@@ -259,10 +259,10 @@ void CfdAeroModel::Box::fillPlane(fluid::InflowPlane& p) const
 	const double ts = solver ? solver->time() : 0.0, tau = p.t - ts;
 	const fluid::FrameMotion m = solver ? solver->frameMotion(ts) : sdef.frame;
 	const fluid::Vec3 X0 = solver ? solver->framePosition_W() : sdef.frame_position_W;
-	const fluid::Vec3 X{X0.x + m.velocity_W.x * tau + 0.5 * m.acceleration_W.x * tau * tau,
-	                    X0.y + m.velocity_W.y * tau + 0.5 * m.acceleration_W.y * tau * tau,
-	                    X0.z + m.velocity_W.z * tau + 0.5 * m.acceleration_W.z * tau * tau};
-	const double lo[3] = {g.origin_F.x, g.origin_F.y, g.origin_F.z}, len[3] = {g.lx, g.ly, g.lz};
+	const fluid::Vec3 X{X0.x() + m.velocity_W.x() * tau + 0.5 * m.acceleration_W.x() * tau * tau,
+	                    X0.y() + m.velocity_W.y() * tau + 0.5 * m.acceleration_W.y() * tau * tau,
+	                    X0.z() + m.velocity_W.z() * tau + 0.5 * m.acceleration_W.z() * tau * tau};
+	const double lo[3] = {g.origin_F.x(), g.origin_F.y(), g.origin_F.z()}, len[3] = {g.lx, g.ly, g.lz};
 	const double normal = lo[a] + side * len[a];
 	const std::size_t np = std::size_t(p.n1) * p.n2;
 	if (!wind)
@@ -275,7 +275,7 @@ void CfdAeroModel::Box::fillPlane(fluid::InflowPlane& p) const
 	thread_local std::vector<btVector3> xs, us;
 	xs.resize(np);
 	us.resize(np);
-	const double Xw[3] = {X.x, X.y, X.z};
+	const double Xw[3] = {X.x(), X.y(), X.z()};
 	for (int q2 = 0; q2 < p.n2; ++q2)
 		for (int q1 = 0; q1 < p.n1; ++q1)
 		{
@@ -300,7 +300,7 @@ void CfdAeroModel::Box::sampleInitialField()
 	fluid::Solver& s = *solver;
 	const fluid::Grid& g = s.grid();
 	const fluid::Vec3 X = s.framePosition_W(), V = s.frameVelocity_W();
-	const double Vc[3] = {V.x, V.y, V.z};
+	const double Vc[3] = {V.x(), V.y(), V.z()};
 	fluid::Field* comps[3] = {&s.u(), &s.v(), &s.w()};
 	for (int c = 0; c < dim; ++c)
 	{
@@ -319,7 +319,7 @@ void CfdAeroModel::Box::sampleInitialField()
 				for (int i = 0; i < ni; ++i)
 				{
 					const double x = c == 0 ? g.xf(i) : g.xc(i), y = c == 1 ? g.yf(j) : g.yc(j), z = c == 2 ? g.zf(k) : g.zc(k);
-					xs[q++].setValue(X.x + x, X.y + y, dim == 3 ? X.z + z : 0.0);
+					xs[q++].setValue(X.x() + x, X.y() + y, dim == 3 ? X.z() + z : 0.0);
 				}
 		wind->velocity(t0, xs.data(), us.data(), xs.size());
 		q = 0;
@@ -349,7 +349,7 @@ fluid::RigidState CfdAeroModel::Box::rigidState(const BodyState& s, const btVect
 {
 	fluid::RigidState r;
 	const fluid::Vec3 X = solver ? solver->framePosition_W() : sdef.frame_position_W;
-	r.p_GB = Eigen::Vector3d(s.x_WP.x() - X.x, s.x_WP.y() - X.y, dim == 3 ? s.x_WP.z() - X.z : 0.0);
+	r.p_GB = Eigen::Vector3d(s.x_WP.x() - X.x(), s.x_WP.y() - X.y(), dim == 3 ? s.x_WP.z() - X.z() : 0.0);
 	for (int i = 0; i < 3; ++i)
 		for (int j = 0; j < 3; ++j)
 			r.R_WB(i, j) = s.R_WP[i][j];
@@ -368,7 +368,7 @@ std::string CfdAeroModel::Box::where(double t) const
 {
 	const fluid::Grid& g = solver->grid();
 	const fluid::Vec3 X = solver->framePosition_W();
-	const btVector3 lo(X.x + g.origin_F.x, X.y + g.origin_F.y, X.z + g.origin_F.z);
+	const btVector3 lo(X.x() + g.origin_F.x(), X.y() + g.origin_F.y(), X.z() + g.origin_F.z());
 	const btVector3 hi = lo + btVector3(g.lx, g.ly, dim == 3 ? g.lz : 0.0);
 	return body.name + " at t = " + num(t) + " s, flow box [" + num(lo.x()) + ", " + num(hi.x()) + "] x [" + num(lo.y()) +
 	       ", " + num(hi.y()) + "]" + (dim == 3 ? " x [" + num(lo.z()) + ", " + num(hi.z()) + "]" : std::string()) + " m";
@@ -378,7 +378,7 @@ void CfdAeroModel::Box::checkInside(const BodyState& s, double t) const
 {
 	const fluid::Grid& g = solver->grid();
 	const fluid::Vec3 X = solver->framePosition_W();
-	const double lo[3] = {X.x + g.origin_F.x, X.y + g.origin_F.y, X.z + g.origin_F.z};
+	const double lo[3] = {X.x() + g.origin_F.x(), X.y() + g.origin_F.y(), X.z() + g.origin_F.z()};
 	const double len[3] = {g.lx, g.ly, g.lz};
 	const btVector3 half = 0.5 * body.shape.extent_P;
 	for (int a = 0; a < dim; ++a)
@@ -487,10 +487,10 @@ AeroLoad CfdAeroModel::Box::advance(const AeroContext& ctx, const AeroBody& b, C
 	{
 		const fluid::Grid& g = sv.grid();
 		const fluid::Vec3 X = sv.framePosition_W(), V = motion.velocity_W;
-		FollowerVec e{s.x_WP.x() - X.x, s.x_WP.y() - X.y, dim == 3 ? s.x_WP.z() - X.z : 0.0};
+		FollowerVec e{s.x_WP.x() - X.x(), s.x_WP.y() - X.y(), dim == 3 ? s.x_WP.z() - X.z() : 0.0};
 		const FollowerVec vb{s.v_WP.x(), s.v_WP.y(), dim == 3 ? s.v_WP.z() : 0.0};
-		const FollowerVec Vv{V.x, V.y, V.z};
-		const double Y = X.y + g.origin_F.y;
+		const FollowerVec Vv{V.x(), V.y(), V.z()};
+		const double Y = X.y() + g.origin_F.y();
 		const FollowPlan plan = planFollow(follow, e, vb, Vv, Y, braking, onGround, ctx.dt);
 		motion.acceleration_W = {plan.acceleration.x, plan.acceleration.y, plan.acceleration.z};
 		if (plan.liftoff)
@@ -499,7 +499,7 @@ AeroLoad CfdAeroModel::Box::advance(const AeroContext& ctx, const AeroBody& b, C
 			onGround = false;
 			liftOff();
 		}
-		if (onGround) motion.velocity_W.y = 0.0;
+		if (onGround) motion.velocity_W.y() = 0.0;
 		land = plan.land;
 	}
 
@@ -550,11 +550,11 @@ AeroLoad CfdAeroModel::Box::advance(const AeroContext& ctx, const AeroBody& b, C
 	{
 		// the box is on the ground: bottom exactly at y = 0, at rest vertically, the bottom a wall
 		fluid::Vec3 X = sv.framePosition_W();
-		X.y = -sv.grid().origin_F.y;
+		X.y() = -sv.grid().origin_F.y();
 		sv.setFramePosition(X);
 		fluid::FrameMotion m = sv.frameMotion(sv.time());
-		m.velocity_W.y = 0.0;
-		m.acceleration_W.y = 0.0;
+		m.velocity_W.y() = 0.0;
+		m.acceleration_W.y() = 0.0;
 		sv.setFrameMotion(m);
 		onGround = true;
 		braking = false;
@@ -569,7 +569,7 @@ double CfdAeroModel::Box::preferredStep() const
 	// to the box, and the step in which gravity alone would move it by that much from rest (a body
 	// at rest in still fluid gets a finite first step)
 	const fluid::Vec3 V = solver->frameVelocity_W();
-	const btVector3 vRel = lastV - btVector3(V.x, V.y, V.z);
+	const btVector3 vRel = lastV - btVector3(V.x(), V.y(), V.z());
 	const double speed = vRel.length() + lastW.length() * radius;
 	double dt = solver->adaptiveDt();
 	if (speed > 0) dt = std::min(dt, def.cfl * h / speed);

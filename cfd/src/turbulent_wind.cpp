@@ -68,7 +68,7 @@ btVector3 TurbulentWind::fluctuation(double t, const btVector3& x_W) const
 	const btVector3 p = m_R * q;
 	const fluid::Vec3 g = m_generator.fluctuation({p.x(), p.y(), p.z()}, t);
 	// back to the wind frame, scaled by C, then to world
-	const btVector3 u = btVector3(g.x, g.y, g.z) * m_R;  // R^T g
+	const btVector3 u = btVector3(g.x(), g.y(), g.z()) * m_R;  // R^T g
 	return u.x() * m_e + btVector3(0, m_def.vertical_ratio * u.y(), 0) + (m_def.lateral_ratio * u.z()) * m_lateral;
 }
 

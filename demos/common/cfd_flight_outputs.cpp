@@ -73,7 +73,7 @@ void CfdFlightOutputs::writeSnapshot(const cfd::CfdAeroModel& model, double t)
 		const fluid::Solver& s = *b.solver;
 		const fluid::SurfacePlacement place = fluid::surfacePlacement(s);
 		const fluid::RigidState& st = b.ibm->state(b.ibm_body);
-		const double zMid = place.framePosition_W.z() + s.grid().origin_F.z + 0.5 * s.grid().lz;
+		const double zMid = place.framePosition_W.z() + s.grid().origin_F.z() + 0.5 * s.grid().lz;
 		VorticitySnapshotDef d;
 		char title[160];
 		std::snprintf(title, sizeof title, "coupled flight, body %d: spanwise vorticity at t = %.3f s after the release", b.id, t);

@@ -207,14 +207,14 @@ PlaneField spanwiseVorticity(const fluid::Solver& solver, double z_W)
 	PlaneField f;
 	f.nx = g.nx;
 	f.ny = g.ny;
-	f.x0 = X.x + g.origin_F.x;
-	f.y0 = X.y + g.origin_F.y;
+	f.x0 = X.x() + g.origin_F.x();
+	f.y0 = X.y() + g.origin_F.y();
 	f.dx = g.dx;
 	f.dy = g.dy;
 	int k = 0;
 	if (g.dim == 3)
 	{
-		const double zLo = X.z + g.origin_F.z, zHi = zLo + g.lz;
+		const double zLo = X.z() + g.origin_F.z(), zHi = zLo + g.lz;
 		if (std::isnan(z_W))
 			k = g.nz / 2;  // the centre layer, or the upper of the two nearest the centre
 		else if (!(z_W >= zLo && z_W <= zHi))
@@ -225,7 +225,7 @@ PlaneField spanwiseVorticity(const fluid::Solver& solver, double z_W)
 	}
 	f.layer = k;
 	f.dim = g.dim;
-	f.z_W = X.z + g.zc(k);
+	f.z_W = X.z() + g.zc(k);
 	f.values.resize(std::size_t(g.nx) * std::size_t(g.ny));
 	const double idx = 1.0 / g.dx, idy = 1.0 / g.dy;
 	const fluid::Field& U = solver.u();

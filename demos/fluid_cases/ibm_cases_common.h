@@ -247,7 +247,7 @@ inline std::shared_ptr<wb::fluid::InflowTurbulence> attachInflowTurbulence(wb::f
 	td.base_modes = 32;
 	td.seed = 2012;
 	auto turbulence = std::make_shared<wb::fluid::InflowTurbulence>(td);
-	def.bc[0].inflow_plane = wb::fluid::InflowTurbulence::planeFunction(turbulence, def.grid.origin_F.x);
+	def.bc[0].inflow_plane = wb::fluid::InflowTurbulence::planeFunction(turbulence, def.grid.origin_F.x());
 	return turbulence;
 }
 

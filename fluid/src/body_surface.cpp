@@ -203,9 +203,9 @@ SurfacePlacement surfacePlacement(const Solver& solver)
 	const Vec3 x = solver.framePosition_W();
 	SurfacePlacement p;
 	p.dim = g.dim;
-	p.framePosition_W = Eigen::Vector3d(x.x, x.y, x.z);
-	p.zMin_W = g.origin_F.z + x.z;
-	p.zMax_W = g.origin_F.z + g.lz + x.z;
+	p.framePosition_W = Eigen::Vector3d(x.x(), x.y(), x.z());
+	p.zMin_W = g.origin_F.z() + x.z();
+	p.zMax_W = g.origin_F.z() + g.lz + x.z();
 	return p;
 }
 

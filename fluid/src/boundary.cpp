@@ -10,8 +10,6 @@ namespace wb::fluid {
 
 namespace {
 
-double comp(const Vec3& v, int a) { return a == 0 ? v.x : (a == 1 ? v.y : v.z); }
-
 // axis geometry for the ghost passes
 struct AxisLoop
 {
@@ -78,15 +76,15 @@ void Solver::evaluateInflow(double t)
 		}
 		else
 		{
-			std::fill(I.wun[f].begin(), I.wun[f].end(), comp(b.inflow_velocity_W, a));
-			std::fill(I.wut1[f].begin(), I.wut1[f].end(), comp(b.inflow_velocity_W, t1));
-			std::fill(I.wut2[f].begin(), I.wut2[f].end(), comp(b.inflow_velocity_W, t2));
+			std::fill(I.wun[f].begin(), I.wun[f].end(), b.inflow_velocity_W[a]);
+			std::fill(I.wut1[f].begin(), I.wut1[f].end(), b.inflow_velocity_W[t1]);
+			std::fill(I.wut2[f].begin(), I.wut2[f].end(), b.inflow_velocity_W[t2]);
 		}
 		for (std::size_t q = 0; q < np; ++q)
 			if (!(std::isfinite(I.wun[f][q]) && std::isfinite(I.wut1[f][q]) && std::isfinite(I.wut2[f][q])))
 				throw InputError(std::string("inflow velocity on face ") + std::to_string(f) + " at t = "
 					+ std::to_string(t) + " s is not finite: the inflow callback must return finite m/s");
-		const double Vn = comp(V, a), V1 = comp(V, t1), V2 = comp(V, t2);
+		const double Vn = V[a], V1 = V[t1], V2 = V[t2];
 		const bool p1 = I.periodic[t1], p2 = I.periodic[t2];
 		for (int q2 = 0; q2 < n2; ++q2)
 			for (int q1 = 0; q1 < n1; ++q1)
@@ -134,7 +132,7 @@ void Solver::advanceOutflow(double alphaDt, const Vec3& dV)
 				}
 			uc = std::max(0.0, sum / (double(n1) * n2));
 		}
-		const double dVa = comp(dV, a);
+		const double dVa = dV[a];
 		for (int q2 = 0; q2 < n2; ++q2)
 			for (int q1 = 0; q1 < n1; ++q1)
 			{
@@ -270,7 +268,7 @@ void Solver::fillVelocityGhosts(double t)
 				r.normal = cAx == a;
 				r.bn = I.bn[f].data();
 				r.bt = cAx == t1 ? I.bt1[f].data() : I.bt2[f].data();
-				r.uw = comp(bd.wall_velocity_W, cAx) - comp(V, cAx);
+				r.uw = bd.wall_velocity_W[cAx] - V[cAx];
 				r.side = side;
 			}
 		const int n1 = I.n1[2 * a], n2 = I.n2[2 * a];

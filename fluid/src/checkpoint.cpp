@@ -79,17 +79,17 @@ struct Reader
 
 void putVec(std::string& s, const Vec3& v)
 {
-	put(s, v.x);
-	put(s, v.y);
-	put(s, v.z);
+	put(s, v.x());
+	put(s, v.y());
+	put(s, v.z());
 }
 
 Vec3 getVec(Reader& r)
 {
-	Vec3 v;
-	v.x = r.get<double>();
-	v.y = r.get<double>();
-	v.z = r.get<double>();
+	Vec3 v = Vec3::Zero();
+	v.x() = r.get<double>();
+	v.y() = r.get<double>();
+	v.z() = r.get<double>();
 	return v;
 }
 

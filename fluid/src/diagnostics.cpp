@@ -185,8 +185,8 @@ namespace {
 // in cells (0 for the component's own axis, 0.5 otherwise)
 inline double interp(const Grid& g, const Field& f, double x, double y, double z, double ox, double oy, double oz)
 {
-	const double fx = (x - g.origin_F.x) / g.dx - ox;
-	const double fy = (y - g.origin_F.y) / g.dy - oy;
+	const double fx = (x - g.origin_F.x()) / g.dx - ox;
+	const double fy = (y - g.origin_F.y()) / g.dy - oy;
 	int i = int(std::floor(fx)), j = int(std::floor(fy));
 	const int G = Grid::kGhost;
 	i = std::min(std::max(i, -G), g.nx + G - 2);
@@ -194,7 +194,7 @@ inline double interp(const Grid& g, const Field& f, double x, double y, double z
 	const double tx = fx - i, ty = fy - j;
 	if (g.dim == 2)
 		return (1 - ty) * ((1 - tx) * f(i, j, 0) + tx * f(i + 1, j, 0)) + ty * ((1 - tx) * f(i, j + 1, 0) + tx * f(i + 1, j + 1, 0));
-	const double fz = (z - g.origin_F.z) / g.dz - oz;
+	const double fz = (z - g.origin_F.z()) / g.dz - oz;
 	int k = int(std::floor(fz));
 	k = std::min(std::max(k, -G), g.nz + G - 2);
 	const double tz = fz - k;
@@ -207,14 +207,14 @@ inline double interp(const Grid& g, const Field& f, double x, double y, double z
 void requireInside(const Grid& g, double x, double y, double z, std::size_t q, const char* frame)
 {
 	const double ex = 1e-9 * g.dx, ey = 1e-9 * g.dy, ez = 1e-9 * g.dz;
-	const bool in = x >= g.origin_F.x - ex && x <= g.origin_F.x + g.lx + ex && y >= g.origin_F.y - ey
-		&& y <= g.origin_F.y + g.ly + ey && (g.dim == 2 || (z >= g.origin_F.z - ez && z <= g.origin_F.z + g.lz + ez));
+	const bool in = x >= g.origin_F.x() - ex && x <= g.origin_F.x() + g.lx + ex && y >= g.origin_F.y() - ey
+		&& y <= g.origin_F.y() + g.ly + ey && (g.dim == 2 || (z >= g.origin_F.z() - ez && z <= g.origin_F.z() + g.lz + ez));
 	if (!in)
 	{
 		std::ostringstream os;
 		os << "sample point " << q << " = (" << x << ", " << y << ", " << z << ") m (" << frame
-		   << ") is outside the fluid box: must lie in [" << g.origin_F.x << ", " << g.origin_F.x + g.lx << "] x ["
-		   << g.origin_F.y << ", " << g.origin_F.y + g.ly << "] x [" << g.origin_F.z << ", " << g.origin_F.z + g.lz
+		   << ") is outside the fluid box: must lie in [" << g.origin_F.x() << ", " << g.origin_F.x() + g.lx << "] x ["
+		   << g.origin_F.y() << ", " << g.origin_F.y() + g.ly << "] x [" << g.origin_F.z() << ", " << g.origin_F.z() + g.lz
 		   << "] m in frame coordinates";
 		throw InputError(os.str());
 	}
@@ -251,11 +251,11 @@ void Solver::sampleVelocity(const double* xyz_W, std::size_t si, double* uvw_W, 
 	{
 		const double* p = xyz_W + si * q;
 		double* o = uvw_W + so * q;
-		const double x = p[0] - m_framePos_W.x, y = p[1] - m_framePos_W.y, z = p[2] - m_framePos_W.z;
+		const double x = p[0] - m_framePos_W.x(), y = p[1] - m_framePos_W.y(), z = p[2] - m_framePos_W.z();
 		requireInside(g, x, y, z, q, "world point minus frame position");
-		o[0] = interp(g, m_u, x, y, z, 0.0, 0.5, 0.5) + V.x;
-		o[1] = interp(g, m_v, x, y, z, 0.5, 0.0, 0.5) + V.y;
-		o[2] = (g.dim == 3 ? interp(g, m_w, x, y, z, 0.5, 0.5, 0.0) : 0.0) + V.z;
+		o[0] = interp(g, m_u, x, y, z, 0.0, 0.5, 0.5) + V.x();
+		o[1] = interp(g, m_v, x, y, z, 0.5, 0.0, 0.5) + V.y();
+		o[2] = (g.dim == 3 ? interp(g, m_w, x, y, z, 0.5, 0.5, 0.0) : 0.0) + V.z();
 	}
 }
 
@@ -264,8 +264,8 @@ void Solver::samplePressure(const double* xyz_W, double* p, std::size_t n) const
 	const Grid& g = m_grid;
 	for (std::size_t q = 0; q < n; ++q)
 	{
-		const double x = xyz_W[3 * q] - m_framePos_W.x, y = xyz_W[3 * q + 1] - m_framePos_W.y,
-			z = xyz_W[3 * q + 2] - m_framePos_W.z;
+		const double x = xyz_W[3 * q] - m_framePos_W.x(), y = xyz_W[3 * q + 1] - m_framePos_W.y(),
+			z = xyz_W[3 * q + 2] - m_framePos_W.z();
 		requireInside(g, x, y, z, q, "world point minus frame position");
 		p[q] = interp(g, m_p, x, y, z, 0.5, 0.5, 0.5);
 	}
@@ -310,8 +310,8 @@ void Solver::writeVtk(const std::string& path, bool binary) const
 	h.precision(17);
 	h << "# vtk DataFile Version 3.0\nwindborne fluid t = " << m_time << " s step " << m_step << "\n"
 	  << (binary ? "BINARY" : "ASCII") << "\nDATASET STRUCTURED_POINTS\nDIMENSIONS " << g.nx << " " << g.ny << " "
-	  << g.nz << "\nORIGIN " << g.xc(0) + m_framePos_W.x << " " << g.yc(0) + m_framePos_W.y << " "
-	  << g.zc(0) + m_framePos_W.z << "\nSPACING " << g.dx << " " << g.dy << " " << g.dz << "\nPOINT_DATA " << n
+	  << g.nz << "\nORIGIN " << g.xc(0) + m_framePos_W.x() << " " << g.yc(0) + m_framePos_W.y() << " "
+	  << g.zc(0) + m_framePos_W.z() << "\nSPACING " << g.dx << " " << g.dy << " " << g.dz << "\nPOINT_DATA " << n
 	  << "\nVECTORS velocity double\n";
 	std::string s = h.str();
 	s.reserve(s.size() + n * 7 * (binary ? 8 : 18) + 256);

@@ -44,7 +44,7 @@ Grid::Grid(const GridDef& def)
 	requireLength("lx", def.lx);
 	requireLength("ly", def.ly);
 	requireLength("lz", def.lz);
-	const double st[3] = {def.stretch.x, def.stretch.y, def.stretch.z};
+	const double st[3] = {def.stretch.x(), def.stretch.y(), def.stretch.z()};
 	const char* stn[3] = {"x", "y", "z"};
 	for (int a = 0; a < 3; ++a)
 		if (st[a] != 1.0)
@@ -54,7 +54,7 @@ Grid::Grid(const GridDef& def)
 			   << " is not supported: only uniform spacing (1) is accepted by the FFT Poisson solver";
 			throw InputError(os.str());
 		}
-	if (!(std::isfinite(def.origin_F.x) && std::isfinite(def.origin_F.y) && std::isfinite(def.origin_F.z)))
+	if (!(std::isfinite(def.origin_F.x()) && std::isfinite(def.origin_F.y()) && std::isfinite(def.origin_F.z())))
 		throw InputError("grid.origin_F is not finite: each component must be a finite length in m");
 	nx = def.nx;
 	ny = def.ny;

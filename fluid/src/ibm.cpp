@@ -682,7 +682,7 @@ std::array<ComponentView, 3> componentViews(Solver& solver)
 	Field* fields[3] = {&solver.u(), &solver.v(), &solver.w()};
 	const int n[3] = {g.nx, g.ny, g.nz};
 	const double h[3] = {g.dx, g.dy, g.dz};
-	const double o[3] = {g.origin_F.x, g.origin_F.y, g.origin_F.z};
+	const double o[3] = {g.origin_F.x(), g.origin_F.y(), g.origin_F.z()};
 	const auto& bc = solver.def().bc;
 	std::array<ComponentView, 3> views;
 	for (int c = 0; c < g.dim; ++c)
@@ -717,17 +717,10 @@ ImmersedBoundary makeImmersedBoundary(const Solver& solver, IbmParams params)
 	const auto& bc = solver.def().bc;
 	std::array<bool, 3> periodic = {bc[0].type == BcType::Periodic, bc[2].type == BcType::Periodic,
 	                                g.dim == 3 && bc[4].type == BcType::Periodic};
-	const Eigen::Vector3d lower(g.origin_F.x, g.origin_F.y, g.origin_F.z);
+	const Eigen::Vector3d lower(g.origin_F.x(), g.origin_F.y(), g.origin_F.z());
 	const Eigen::Vector3d size(g.lx, g.ly, g.lz);
 	return ImmersedBoundary(g.dim, Eigen::Vector3d(g.dx, g.dy, g.dz), lower, lower + size, periodic, params);
 }
-
-namespace {
-Eigen::Vector3d toEigen(const Vec3& v)
-{
-	return Eigen::Vector3d(v.x, v.y, v.z);
-}
-}  // namespace
 
 ForcingFn attachToSolver(Solver& solver, ImmersedBoundary& ibm)
 {
@@ -735,8 +728,8 @@ ForcingFn attachToSolver(Solver& solver, ImmersedBoundary& ibm)
 	{
 		if (st.stage == 0 && st.pass == 0)
 			ibm.beginStep(st.t0, st.dt);
-		const Eigen::Vector3d V0 = toEigen(s.frameMotion(st.t0).velocity_W);
-		const Eigen::Vector3d V1 = toEigen(s.frameMotion(st.t_end).velocity_W);
+		const Eigen::Vector3d V0 = s.frameMotion(st.t0).velocity_W;
+		const Eigen::Vector3d V1 = s.frameMotion(st.t_end).velocity_W;
 		// trapezoid mean of V over [t0, t_end]: exact for constant frame acceleration
 		ibm.force(componentViews(s), st.t_end, V1, 0.5 * (V0 + V1));
 		if (st.stage == 2 && st.pass == st.passes - 1)
@@ -773,7 +766,7 @@ ForcingFn attachToSolver(Solver& solver, ImmersedBoundary& ibm)
 
 double projectedSlip(Solver& solver, const ImmersedBoundary& ibm, int id)
 {
-	return ibm.slip(id, componentViews(solver), toEigen(solver.frameVelocity_W()));
+	return ibm.slip(id, componentViews(solver), solver.frameVelocity_W());
 }
 
 }  // namespace wb::fluid

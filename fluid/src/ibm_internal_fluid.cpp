@@ -160,7 +160,7 @@ ComponentView cellView(Solver& solver)
 	v.stride = {1, static_cast<long>(g.sy), static_cast<long>(g.sz)};
 	const int n[3] = {g.nx, g.ny, g.nz};
 	const double h[3] = {g.dx, g.dy, g.dz};
-	const double o[3] = {g.origin_F.x, g.origin_F.y, g.origin_F.z};
+	const double o[3] = {g.origin_F.x(), g.origin_F.y(), g.origin_F.z()};
 	for (int d = 0; d < 3; ++d)
 	{
 		v.lo[d] = 0;
@@ -174,7 +174,7 @@ ComponentView cellView(Solver& solver)
 void sampleInternalFluid(Solver& solver, ImmersedBoundary& ibm)
 {
 	const Vec3 V = solver.frameVelocity_W();
-	ibm.sampleInternalFluid(componentViews(solver), Eigen::Vector3d(V.x, V.y, V.z));
+	ibm.sampleInternalFluid(componentViews(solver), Eigen::Vector3d(V.x(), V.y(), V.z()));
 }
 
 }  // namespace wb::fluid

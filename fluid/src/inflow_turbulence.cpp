@@ -2,6 +2,8 @@
 // docs/models/inflow_turbulence.md).
 #include "windborne/fluid/inflow_turbulence.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -66,27 +68,16 @@ double normal01(std::mt19937_64& rng)
 	return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * kPi * u2);
 }
 
-double dot(const Vec3& a, const Vec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec3 cross(const Vec3& a, const Vec3& b)
-{
-	return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
-}
-double comp(const Vec3& a, int i) { return i == 0 ? a.x : (i == 1 ? a.y : a.z); }
-
 // image g of a vector: cyclic permutation p (0, 1, 2) then reflection of axis s (-1 = none)
 Vec3 image(const Vec3& a, int p, int s)
 {
 	Vec3 b = a;
 	if (p == 1)
-		b = {a.y, a.z, a.x};
+		b = {a.y(), a.z(), a.x()};
 	else if (p == 2)
-		b = {a.z, a.x, a.y};
-	if (s == 0)
-		b.x = -b.x;
-	else if (s == 1)
-		b.y = -b.y;
-	else if (s == 2)
-		b.z = -b.z;
+		b = {a.z(), a.x(), a.y()};
+	if (s >= 0)
+		b[s] = -b[s];
 	return b;
 }
 
@@ -136,9 +127,9 @@ InflowTurbulence::InflowTurbulence(const InflowTurbulenceDef& def) : m_def(def)
 {
 	// validation, one place
 	const Vec3& U = def.mean_velocity_W;
-	if (!(std::isfinite(U.x) && std::isfinite(U.y) && std::isfinite(U.z)))
+	if (!(U.allFinite()))
 		throw InputError("inflow_turbulence.mean_velocity_W is not finite");
-	m_speed = std::sqrt(dot(U, U));
+	m_speed = U.norm();
 	if (!(m_speed > 0.0))
 		bad("|inflow_turbulence.mean_velocity_W|", m_speed, "> 0 m/s (the intensity is relative to it)");
 	if (!(def.intensity >= 0.0 && def.intensity <= 1.0))
@@ -227,10 +218,10 @@ InflowTurbulence::InflowTurbulence(const InflowTurbulenceDef& def) : m_def(def)
 		const double sz = std::sqrt(std::max(0.0, 1.0 - cz * cz));
 		const Vec3 khat{sz * std::cos(phi), sz * std::sin(phi), cz};
 		// orthonormal basis (e1, e2) of the plane normal to khat
-		const Vec3 helper = std::fabs(khat.x) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 1.0, 0.0};
-		Vec3 e1 = cross(khat, helper);
-		e1 = (1.0 / std::sqrt(dot(e1, e1))) * e1;
-		const Vec3 e2 = cross(khat, e1);
+		const Vec3 helper = std::fabs(khat.x()) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 1.0, 0.0};
+		Vec3 e1 = khat.cross(helper);
+		e1 = (1.0 / e1.norm()) * e1;
+		const Vec3 e2 = khat.cross(e1);
 		const double t1 = 2.0 * kPi * uniform01(rng), t2 = 2.0 * kPi * uniform01(rng);
 		const Vec3 sigma = std::cos(t1) * e1 + std::sin(t1) * e2;
 		const Vec3 tau = std::cos(t2) * e1 + std::sin(t2) * e2;
@@ -264,10 +255,10 @@ InflowTurbulence::InflowTurbulence(const InflowTurbulenceDef& def) : m_def(def)
 Vec3 InflowTurbulence::fluctuation(const Vec3& x, double t) const
 {
 	const Vec3 xi = x - (m_uc * t) * m_e;
-	Vec3 u{};
+	Vec3 u = Vec3::Zero();
 	for (std::size_t n = 0; n < m_k.size(); ++n)
 	{
-		const double th = dot(m_k[n], xi) + m_omega[n] * t + m_phase[n];
+		const double th = m_k[n].dot(xi) + m_omega[n] * t + m_phase[n];
 		const double c = std::cos(th), s = std::sin(th);
 		u = u + (c * m_amp) * m_sigma[n] + (s * m_amp) * m_tau[n];
 	}
@@ -286,13 +277,13 @@ Gradient3 InflowTurbulence::fluctuationGradient(const Vec3& x, double t) const
 	Gradient3 g{};
 	for (std::size_t n = 0; n < m_k.size(); ++n)
 	{
-		const double th = dot(m_k[n], xi) + m_omega[n] * t + m_phase[n];
+		const double th = m_k[n].dot(xi) + m_omega[n] * t + m_phase[n];
 		const double c = std::cos(th), s = std::sin(th);
 		for (int i = 0; i < 3; ++i)
 		{
-			const double d = m_amp * (-comp(m_sigma[n], i) * s + comp(m_tau[n], i) * c);
+			const double d = m_amp * (-m_sigma[n][i] * s + m_tau[n][i] * c);
 			for (int j = 0; j < 3; ++j)
-				g[i][j] += d * comp(m_k[n], j);
+				g[i][j] += d * m_k[n][j];
 		}
 	}
 	return g;
@@ -313,8 +304,8 @@ void InflowTurbulence::fillPlane(InflowPlane& plane, double normal_coordinate) c
 	std::vector<double> c1tab(nm * n1), s1tab(nm * n1), a0(nm);
 	for (std::size_t n = 0; n < nm; ++n)
 	{
-		a0[n] = comp(m_k[n], axis) * normal_coordinate - m_uc * t * dot(m_k[n], m_e) + m_omega[n] * t + m_phase[n];
-		const double k1 = comp(m_k[n], t1);
+		a0[n] = m_k[n][axis] * normal_coordinate - m_uc * t * m_k[n].dot(m_e) + m_omega[n] * t + m_phase[n];
+		const double k1 = m_k[n][t1];
 		for (int a = 0; a < n1; ++a)
 		{
 			c1tab[n * n1 + a] = std::cos(k1 * plane.c1[a]);
@@ -322,7 +313,7 @@ void InflowTurbulence::fillPlane(InflowPlane& plane, double normal_coordinate) c
 		}
 	}
 	const Vec3& U = m_def.mean_velocity_W;
-	const double un0 = comp(U, axis), ut10 = comp(U, t1), ut20 = comp(U, t2);
+	const double un0 = U[axis], ut10 = U[t1], ut20 = U[t2];
 	// threads only for planes big enough to pay for the parallel region (the machine may be shared)
 	const bool parallel = double(nm) * n1 * n2 > 2e6;
 #pragma omp parallel if (parallel)
@@ -338,10 +329,10 @@ void InflowTurbulence::fillPlane(InflowPlane& plane, double normal_coordinate) c
 			for (std::size_t n = 0; n < nm; ++n)
 			{
 				// theta = X + k_t1 c1, X = a0 + k_t2 c2; angle addition over the c1 table
-				const double X = a0[n] + comp(m_k[n], t2) * plane.c2[b];
+				const double X = a0[n] + m_k[n][t2] * plane.c2[b];
 				const double cx = std::cos(X), sx = std::sin(X);
-				const double sg[3] = {m_amp * comp(m_sigma[n], axis), m_amp * comp(m_sigma[n], t1), m_amp * comp(m_sigma[n], t2)};
-				const double tu[3] = {m_amp * comp(m_tau[n], axis), m_amp * comp(m_tau[n], t1), m_amp * comp(m_tau[n], t2)};
+				const double sg[3] = {m_amp * m_sigma[n][axis], m_amp * m_sigma[n][t1], m_amp * m_sigma[n][t2]};
+				const double tu[3] = {m_amp * m_tau[n][axis], m_amp * m_tau[n][t1], m_amp * m_tau[n][t2]};
 				const double* ct = &c1tab[n * n1];
 				const double* st = &s1tab[n * n1];
 				for (int a = 0; a < n1; ++a)
@@ -378,8 +369,8 @@ std::string InflowTurbulence::saveState() const
 	std::ostringstream s;
 	const InflowTurbulenceDef& d = m_def;
 	s << "wb_inflow_turbulence 1\n"
-	  << "U " << hexDouble(d.mean_velocity_W.x) << ' ' << hexDouble(d.mean_velocity_W.y) << ' '
-	  << hexDouble(d.mean_velocity_W.z) << '\n'
+	  << "U " << hexDouble(d.mean_velocity_W.x()) << ' ' << hexDouble(d.mean_velocity_W.y()) << ' '
+	  << hexDouble(d.mean_velocity_W.z()) << '\n'
 	  << "intensity " << hexDouble(d.intensity) << '\n'
 	  << "length_scale " << hexDouble(d.length_scale) << '\n'
 	  << "min_wavelength " << hexDouble(d.min_wavelength) << '\n'
@@ -417,7 +408,7 @@ double InflowTurbulence::realisedStress(int i, int j) const
 {
 	double s = 0.0;
 	for (std::size_t n = 0; n < m_k.size(); ++n)
-		s += comp(m_sigma[n], i) * comp(m_sigma[n], j) + comp(m_tau[n], i) * comp(m_tau[n], j);
+		s += m_sigma[n][i] * m_sigma[n][j] + m_tau[n][i] * m_tau[n][j];
 	return 0.5 * m_amp * m_amp * s;
 }
 
@@ -426,9 +417,9 @@ double InflowTurbulence::realisedCorrelation(double r) const
 	double num = 0.0, den = 0.0;
 	for (std::size_t n = 0; n < m_k.size(); ++n)
 	{
-		const double se = dot(m_sigma[n], m_e), te = dot(m_tau[n], m_e);
+		const double se = m_sigma[n].dot(m_e), te = m_tau[n].dot(m_e);
 		const double w = se * se + te * te;
-		num += w * std::cos(dot(m_k[n], m_e) * r);
+		num += w * std::cos(m_k[n].dot(m_e) * r);
 		den += w;
 	}
 	return den > 0.0 ? num / den : 1.0;

@@ -69,9 +69,9 @@ void ProbeSeries::record(const Solver& solver)
 		const Vec3 x0 = solver.def().frame_position_W, x = solver.framePosition_W();
 		for (std::size_t q = 0; q < n; ++q)
 		{
-			pts[3 * q] += x.x - x0.x;
-			pts[3 * q + 1] += x.y - x0.y;
-			pts[3 * q + 2] += x.z - x0.z;
+			pts[3 * q] += x.x() - x0.x();
+			pts[3 * q + 1] += x.y() - x0.y();
+			pts[3 * q + 2] += x.z() - x0.z();
 		}
 	}
 	solver.sampleVelocity(pts.data(), uvw.data(), n);

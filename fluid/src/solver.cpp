@@ -43,9 +43,9 @@ Solver::Solver(const SolverDef& def) : m_def(def), m_grid(def.grid), m_impl(std:
 	if (!(std::isfinite(def.viscous_number) && def.viscous_number > 0.0 && def.viscous_number <= kViscousLimit))
 		bad("viscous_number = " + num(def.viscous_number) + " is out of range: must be in (0, 0.4125]");
 	for (const Vec3* v : {&def.frame.velocity_W, &def.frame.acceleration_W, &def.frame_position_W})
-		if (!(std::isfinite(v->x) && std::isfinite(v->y) && std::isfinite(v->z)))
+		if (!v->allFinite())
 			bad("frame: velocity_W, acceleration_W and frame_position_W must be finite (m/s, m/s^2, m); got ("
-				+ num(v->x) + ", " + num(v->y) + ", " + num(v->z) + ")");
+				+ num(v->x()) + ", " + num(v->y()) + ", " + num(v->z()) + ")");
 	if (!(def.dt_max > 0.0))
 		bad("dt_max = " + num(def.dt_max) + " s is out of range: must be > 0 s");
 	if (def.threads < 0)
@@ -80,8 +80,8 @@ Solver::Solver(const SolverDef& def) : m_def(def), m_grid(def.grid), m_impl(std:
 					bad(std::string("bc[") + faceName(2 * a + s) + "].convective_velocity = " + num(b.convective_velocity)
 						+ " m/s is out of range: must be >= 0 (0 = automatic)");
 			}
-			for (double x : {b.wall_velocity_W.x, b.wall_velocity_W.y, b.wall_velocity_W.z,
-				b.inflow_velocity_W.x, b.inflow_velocity_W.y, b.inflow_velocity_W.z})
+			for (double x : {b.wall_velocity_W.x(), b.wall_velocity_W.y(), b.wall_velocity_W.z(),
+				b.inflow_velocity_W.x(), b.inflow_velocity_W.y(), b.inflow_velocity_W.z()})
 			{
 				if (!std::isfinite(x))
 					bad(std::string("bc[") + faceName(2 * a + s) + "] velocity is not finite: must be finite m/s");
@@ -166,8 +166,8 @@ void Solver::updateBoundaryScale()
 	{
 		const BoundaryDef& b = m_def.bc[f];
 		const bool inflow = b.type == BcType::Inflow || b.type == BcType::FarField;
-		const Vec3 v = b.type == BcType::Wall ? b.wall_velocity_W : (inflow ? b.inflow_velocity_W : Vec3{});
-		maxBc = std::max({maxBc, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
+		const Vec3 v = b.type == BcType::Wall ? b.wall_velocity_W : (inflow ? b.inflow_velocity_W : Vec3{0.0, 0.0, 0.0});
+		maxBc = std::max({maxBc, std::fabs(v.x()), std::fabs(v.y()), std::fabs(v.z())});
 	}
 	m_impl->bcSigma = maxBc * (1.0 / g.dx + 1.0 / g.dy + (g.dim == 3 ? 1.0 / g.dz : 0.0));
 }
@@ -216,8 +216,8 @@ void Solver::setBoundary(Face face, const BoundaryDef& bc)
 		throw InputError(std::string("setBoundary: bc[") + faceName(f) +
 			"]: only Wall, FreeSlip, Inflow and FarField faces can be exchanged for one another (Periodic and Outflow "
 			"faces fix the pressure problem and the mass balance)");
-	for (double x : {bc.wall_velocity_W.x, bc.wall_velocity_W.y, bc.wall_velocity_W.z, bc.inflow_velocity_W.x,
-		bc.inflow_velocity_W.y, bc.inflow_velocity_W.z})
+	for (double x : {bc.wall_velocity_W.x(), bc.wall_velocity_W.y(), bc.wall_velocity_W.z(), bc.inflow_velocity_W.x(),
+		bc.inflow_velocity_W.y(), bc.inflow_velocity_W.z()})
 		if (!std::isfinite(x))
 			throw InputError(std::string("setBoundary: bc[") + faceName(f) + "] velocity is not finite: must be finite m/s");
 	auto tangentialDirichlet = [](BcType t) { return t == BcType::Wall || t == BcType::Inflow; };
@@ -272,7 +272,7 @@ void Solver::addCheckpointHook(CheckpointHook hook)
 void Solver::setFrameMotion(const FrameMotion& motion)
 {
 	for (const Vec3* v : {&motion.velocity_W, &motion.acceleration_W})
-		if (!(std::isfinite(v->x) && std::isfinite(v->y) && std::isfinite(v->z)))
+		if (!v->allFinite())
 			throw InputError("setFrameMotion: velocity_W and acceleration_W must be finite (m/s, m/s^2)");
 	m_frameFn = nullptr;
 	m_frameConst = motion;
@@ -283,7 +283,7 @@ void Solver::setFrameMotion(FrameMotionFn fn) { m_frameFn = std::move(fn); }
 
 void Solver::setFramePosition(const Vec3& x_W)
 {
-	if (!(std::isfinite(x_W.x) && std::isfinite(x_W.y) && std::isfinite(x_W.z)))
+	if (!x_W.allFinite())
 		throw InputError("setFramePosition: x_W must be finite (m)");
 	m_framePos_W = x_W;
 }

@@ -227,7 +227,7 @@ void Solver::runStage(int k, double t0, double dt)
 	A.dt = dt; A.gamma = kGamma[k]; A.rho = kRho[k]; A.adt = si.alpha_dt;
 	A.par = I.parallel;
 	A.quick = m_def.advection == Advection::Quick;
-	A.dVx = dV.x; A.dVy = dV.y; A.dVz = g.dim == 3 ? dV.z : 0.0;
+	A.dVx = dV.x(); A.dVy = dV.y(); A.dVz = g.dim == 3 ? dV.z() : 0.0;
 	A.first = k == 0;
 	A.varNu = varNu;
 	A.force = force;

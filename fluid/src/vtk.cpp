@@ -169,7 +169,7 @@ void writeVti(const std::string& path, const Solver& solver, const VtiOptions& o
 		requireFiniteArray("nu_t", nut, g);
 
 	std::vector<Appended> arrays;
-	arrays.push_back(float64Array("velocity", {&uc, &vc, &wc}, {V.x, V.y, V.z}));
+	arrays.push_back(float64Array("velocity", {&uc, &vc, &wc}, {V.x(), V.y(), V.z()}));
 	arrays.push_back(float64Array("velocity_relative", {&uc, &vc, &wc}));
 	arrays.push_back(float64Array("pressure", {&pr}));
 	arrays.push_back(float64Array("vorticity", {&ox, &oy, &oz}));
@@ -181,9 +181,9 @@ void writeVti(const std::string& path, const Solver& solver, const VtiOptions& o
 	const int e = cells ? 0 : 1;
 	const std::string extent = "0 " + std::to_string(g.nx - e) + " 0 " + std::to_string(g.ny - e) + " 0 " +
 	                           std::to_string(g.nz - e);
-	const double ox0 = X.x + (cells ? g.xf(0) : g.xc(0));
-	const double oy0 = X.y + (cells ? g.yf(0) : g.yc(0));
-	const double oz0 = X.z + (cells ? g.zf(0) : g.zc(0));
+	const double ox0 = X.x() + (cells ? g.xf(0) : g.xc(0));
+	const double oy0 = X.y() + (cells ? g.yf(0) : g.yc(0));
+	const double oz0 = X.z() + (cells ? g.zf(0) : g.zc(0));
 
 	std::string xml = kXmlHead;
 	xml += "<VTKFile type=\"ImageData\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
@@ -192,8 +192,8 @@ void writeVti(const std::string& path, const Solver& solver, const VtiOptions& o
 	xml += "    <FieldData>\n";
 	xml += fieldArray("TimeValue", "Float64", {solver.time()});
 	xml += fieldArray("step", "Int64", {double(solver.stepCount())});
-	xml += fieldArray("frame_position", "Float64", {X.x, X.y, X.z});
-	xml += fieldArray("frame_velocity", "Float64", {V.x, V.y, V.z});
+	xml += fieldArray("frame_position", "Float64", {X.x(), X.y(), X.z()});
+	xml += fieldArray("frame_velocity", "Float64", {V.x(), V.y(), V.z()});
 	xml += "    </FieldData>\n";
 	xml += "    <Piece Extent=\"" + extent + "\">\n";
 	const char* tag = cells ? "CellData" : "PointData";

@@ -59,7 +59,7 @@ void expectNoLoadWhenCarriedByTheWind(int dim, bool boxAtRest)
 	// the body really travelled 20 m and the box followed it
 	EXPECT_NEAR(w.body->body()->getCenterOfMassPosition().x(), U * 1.0, 1e-9);
 	const cfd::CfdBox box = w.model.boxes().at(0);
-	EXPECT_NEAR(box.solver->frameVelocity_W().x, U, boxAtRest ? 0.5 : 1e-12);
+	EXPECT_NEAR(box.solver->frameVelocity_W().x(), U, boxAtRest ? 0.5 : 1e-12);
 }
 
 TEST(CfdFrames, CarriedByTheWindNoLoad2d)
@@ -130,7 +130,7 @@ void expectMovingEqualsHeld(int dim)
 	sb /= n;
 	EXPECT_GT(sb, 0.5 * 0.5 * 1.225 * v * v);  // a real drag (C_D > 0.5)
 	EXPECT_NEAR(sa / sb, 1.0, 0.03) << dim << "D: moving " << sa << " N, held " << sb << " N";
-	EXPECT_NEAR(a.model.boxes().at(0).solver->frameVelocity_W().x, -v, 1e-3 * v);
+	EXPECT_NEAR(a.model.boxes().at(0).solver->frameVelocity_W().x(), -v, 1e-3 * v);
 }
 
 TEST(CfdFrames, MovingThroughStillAirEqualsHeldInWind2d)

@@ -36,16 +36,16 @@ double maxDeviation(const Solver& s, const Vec3& U_rel)
 	for (int k = 0; k < g.nz; ++k)
 		for (int j = 0; j < g.ny; ++j)
 			for (int i = 0; i < g.nx; ++i)
-				d = std::max({d, std::fabs(s.u()(i, j, k) - U_rel.x), std::fabs(s.v()(i, j, k) - U_rel.y),
-					std::fabs(s.w()(i, j, k) - U_rel.z)});
+				d = std::max({d, std::fabs(s.u()(i, j, k) - U_rel.x()), std::fabs(s.v()(i, j, k) - U_rel.y()),
+					std::fabs(s.w()(i, j, k) - U_rel.z())});
 	return d;
 }
 
 void fillUniform(Solver& s, const Vec3& U_rel)
 {
-	s.u().fill(U_rel.x);
-	s.v().fill(U_rel.y);
-	s.w().fill(U_rel.z);
+	s.u().fill(U_rel.x());
+	s.v().fill(U_rel.y());
+	s.w().fill(U_rel.z());
 	s.applyBoundaryConditions();
 }
 
@@ -88,8 +88,8 @@ TEST(FarField, CarriesTheUniformRelativeStreamOfAnAcceleratingBox)
 	for (int n = 0; n < 20; ++n)
 		s.step(2e-3);
 	const Vec3 V = s.frameVelocity_W();
-	EXPECT_NEAR(V.y, -2.0 - 3.0 * s.time(), 1e-12);
-	EXPECT_LT(maxDeviation(s, {wind.x - V.x, wind.y - V.y, wind.z - V.z}), 1e-11);
+	EXPECT_NEAR(V.y(), -2.0 - 3.0 * s.time(), 1e-12);
+	EXPECT_LT(maxDeviation(s, {wind.x() - V.x(), wind.y() - V.y(), wind.z() - V.z()}), 1e-11);
 	EXPECT_LT(s.maxDivergence() * s.grid().dx, 1e-12);
 }
 

@@ -194,9 +194,9 @@ TEST(InflowTurbulence, DivergenceFreeAndGradientConsistent)
 		{
 			Vec3 dp{j == 0 ? h : 0.0, j == 1 ? h : 0.0, j == 2 ? h : 0.0};
 			const Vec3 up = gen.fluctuation(x + dp, t), um = gen.fluctuation(x - dp, t);
-			EXPECT_NEAR((up.x - um.x) / (2 * h), g[0][j], 1e-6 * mag);
-			EXPECT_NEAR((up.y - um.y) / (2 * h), g[1][j], 1e-6 * mag);
-			EXPECT_NEAR((up.z - um.z) / (2 * h), g[2][j], 1e-6 * mag);
+			EXPECT_NEAR((up.x() - um.x()) / (2 * h), g[0][j], 1e-6 * mag);
+			EXPECT_NEAR((up.y() - um.y()) / (2 * h), g[1][j], 1e-6 * mag);
+			EXPECT_NEAR((up.z() - um.z()) / (2 * h), g[2][j], 1e-6 * mag);
 		}
 	}
 }
@@ -211,13 +211,13 @@ TEST(InflowTurbulence, FrozenConvection)
 	const double t = 0.05;
 	const Vec3 a = gen.fluctuation(x, t);
 	const Vec3 b = gen.fluctuation(x - (10.0 * t) * Vec3{0.6, 0.0, 0.8}, 0.0);
-	EXPECT_NEAR(a.x, b.x, 1e-10);
-	EXPECT_NEAR(a.y, b.y, 1e-10);
-	EXPECT_NEAR(a.z, b.z, 1e-10);
+	EXPECT_NEAR(a.x(), b.x(), 1e-10);
+	EXPECT_NEAR(a.y(), b.y(), 1e-10);
+	EXPECT_NEAR(a.z(), b.z(), 1e-10);
 	d.decorrelation_time = 0.01;
 	const InflowTurbulence gen2(d);
 	const Vec3 c = gen2.fluctuation(x, t), e = gen2.fluctuation(x - (10.0 * t) * Vec3{0.6, 0.0, 0.8}, 0.0);
-	EXPECT_GT(std::fabs(c.x - e.x) + std::fabs(c.y - e.y) + std::fabs(c.z - e.z), 1e-3);
+	EXPECT_GT(std::fabs(c.x() - e.x()) + std::fabs(c.y() - e.y()) + std::fabs(c.z() - e.z()), 1e-3);
 }
 
 // The batched plane filler equals the point evaluation on x- and y-faces (axis mapping and the
@@ -241,16 +241,16 @@ TEST(InflowTurbulence, FillPlaneMatchesPointEvaluation)
 				if (face == Face::XMin)
 				{
 					const Vec3 v = gen.velocity({xn, c1[a], c2[b]}, plane.t);
-					EXPECT_NEAR(un[q], v.x, 1e-12);
-					EXPECT_NEAR(ut1[q], v.y, 1e-12);
-					EXPECT_NEAR(ut2[q], v.z, 1e-12);
+					EXPECT_NEAR(un[q], v.x(), 1e-12);
+					EXPECT_NEAR(ut1[q], v.y(), 1e-12);
+					EXPECT_NEAR(ut2[q], v.z(), 1e-12);
 				}
 				else
 				{
 					const Vec3 v = gen.velocity({c1[a], xn, c2[b]}, plane.t);
-					EXPECT_NEAR(un[q], v.y, 1e-12);
-					EXPECT_NEAR(ut1[q], v.x, 1e-12);
-					EXPECT_NEAR(ut2[q], v.z, 1e-12);
+					EXPECT_NEAR(un[q], v.y(), 1e-12);
+					EXPECT_NEAR(ut1[q], v.x(), 1e-12);
+					EXPECT_NEAR(ut2[q], v.z(), 1e-12);
 				}
 			}
 	}
@@ -268,10 +268,10 @@ TEST(InflowTurbulence, ReproducibleAndCheckpointGuard)
 	EXPECT_NE(a.modeHash(), c.modeHash());
 	const Vec3 x{0.3, -0.1, 0.2};
 	const Vec3 ua = a.fluctuation(x, 0.2), ub = b.fluctuation(x, 0.2), uc = c.fluctuation(x, 0.2);
-	EXPECT_EQ(ua.x, ub.x);
-	EXPECT_EQ(ua.y, ub.y);
-	EXPECT_EQ(ua.z, ub.z);
-	EXPECT_NE(ua.x, uc.x);
+	EXPECT_EQ(ua.x(), ub.x());
+	EXPECT_EQ(ua.y(), ub.y());
+	EXPECT_EQ(ua.z(), ub.z());
+	EXPECT_NE(ua.x(), uc.x());
 	const CheckpointHook hook = a.checkpointHook();
 	EXPECT_EQ(hook.name, "inflow_turbulence");
 	const std::string bytes = hook.save();

@@ -162,7 +162,7 @@ SolverDef inflowDef(std::shared_ptr<const InflowTurbulence> gen)
 	d.bc[int(Face::ZMin)].type = d.bc[int(Face::ZMax)].type = BcType::Periodic;
 	d.bc[int(Face::XMin)].type = BcType::Inflow;
 	d.bc[int(Face::XMax)].type = BcType::Outflow;
-	d.bc[int(Face::XMin)].inflow_plane = InflowTurbulence::planeFunction(gen, d.grid.origin_F.x);
+	d.bc[int(Face::XMin)].inflow_plane = InflowTurbulence::planeFunction(gen, d.grid.origin_F.x());
 	d.nu = 1e-3;
 	d.threads = 1;
 	d.fft_measure = false;
@@ -208,8 +208,8 @@ TEST(InflowTurbulenceInSolver, InletFaceCarriesGeneratedSignal)
 		for (int j = 0; j < g.ny; ++j)
 		{
 			const Vec3 ref = gen->velocity({g.xf(0), g.yc(j), g.zc(k)}, s.time());
-			maxErr = std::max(maxErr, std::fabs(s.u()(0, j, k) - ref.x));
-			maxFluct = std::max(maxFluct, std::fabs(ref.x - 5.0));
+			maxErr = std::max(maxErr, std::fabs(s.u()(0, j, k) - ref.x()));
+			maxFluct = std::max(maxFluct, std::fabs(ref.x() - 5.0));
 		}
 	EXPECT_GT(maxFluct, 0.05);   // the signal is there (I U = 0.5 m/s)
 	EXPECT_LT(maxErr, 1e-12);
@@ -274,7 +274,7 @@ TEST(InflowTurbulenceInSolver, TwoDimensionalInletWithLes)
 	for (int j = 0; j < g.ny; ++j)
 	{
 		const Vec3 ref = gen->velocity({g.xf(0), g.yc(j), g.zc(0)}, s.time());
-		maxErr = std::max(maxErr, std::fabs(s.u()(0, j, 0) - ref.x));
+		maxErr = std::max(maxErr, std::fabs(s.u()(0, j, 0) - ref.x()));
 	}
 	EXPECT_LT(maxErr, 1e-12);
 	EXPECT_LT(s.maxDivergence() * g.dx, 1e-12);

@@ -152,7 +152,7 @@ TEST(Checkpoint, RestartBitForBit)
 	EXPECT_TRUE(bitEqual(c.s->v(), a.s->v()));
 	EXPECT_TRUE(bitEqual(c.s->w(), a.s->w()));
 	EXPECT_TRUE(bitEqual(c.s->p(), a.s->p()));
-	EXPECT_EQ(c.s->framePosition_W().x, a.s->framePosition_W().x);
+	EXPECT_EQ(c.s->framePosition_W().x(), a.s->framePosition_W().x());
 	EXPECT_EQ(c.counter, a.counter);
 	// and the run really moved: the restart is not trivially equal
 	EXPECT_GT(a.s->maxSpeed(), 0.5);
@@ -187,8 +187,8 @@ TEST(Checkpoint, SnapshotRestoreRepeatsTheStepsBitForBit)
 		EXPECT_EQ(a.counter, counter1);
 		EXPECT_TRUE(bitEqual(a.s->u(), u1));
 		EXPECT_TRUE(bitEqual(a.s->p(), p1));
-		EXPECT_EQ(a.s->framePosition_W().x, x1.x);
-		EXPECT_EQ(a.s->framePosition_W().y, x1.y);
+		EXPECT_EQ(a.s->framePosition_W().x(), x1.x());
+		EXPECT_EQ(a.s->framePosition_W().y(), x1.y());
 	}
 	EXPECT_THROW(a.s->restoreState(snap.substr(0, snap.size() / 2)), InputError);
 }
@@ -262,10 +262,10 @@ TEST(Frame, GalileanUniformWindVsMovingFrame)
 	for (std::size_t q = 0; q < a.u().size(); ++q)
 		diff = std::max({diff, std::fabs(a.u().raw()[q] - b.u().raw()[q]), std::fabs(a.v().raw()[q] - b.v().raw()[q])});
 	EXPECT_LT(diff, 1e-13);
-	EXPECT_NEAR(b.framePosition_W().x, -U * b.time(), 1e-13);
+	EXPECT_NEAR(b.framePosition_W().x(), -U * b.time(), 1e-13);
 	// world sampling: at the same point of the box, world velocities differ by V
 	const double pa[3] = {0.8, 0.45, 0.0};
-	const double pb[3] = {0.8 + b.framePosition_W().x, 0.45, 0.0};
+	const double pb[3] = {0.8 + b.framePosition_W().x(), 0.45, 0.0};
 	double ua[3], ub[3];
 	a.sampleVelocity(pa, ua, 1);
 	b.sampleVelocity(pb, ub, 1);
@@ -302,8 +302,8 @@ TEST(Frame, AcceleratingFrameMatchesRampedWind)
 			diff = std::max(diff, std::fabs(a.u()(i, j, 0) - b.u()(i, j, 0)));
 	EXPECT_NEAR(b.u()(10, 10, 0), acc * 0.2, 1e-12);
 	EXPECT_LT(diff, 1e-12);
-	EXPECT_NEAR(b.framePosition_W().x, -0.5 * acc * 0.2 * 0.2, 1e-14);
-	EXPECT_NEAR(b.frameVelocity_W().x, -acc * 0.2, 1e-14);
+	EXPECT_NEAR(b.framePosition_W().x(), -0.5 * acc * 0.2 * 0.2, 1e-14);
+	EXPECT_NEAR(b.frameVelocity_W().x(), -acc * 0.2, 1e-14);
 }
 
 // Convective outflow with a time-varying inflow profile and walls: after every step the net
@@ -493,7 +493,7 @@ TEST(Input, BadGridsAndParametersAreClearErrors)
 	e.grid.dim = 4;
 	expectError(e, "grid.dim = 4 is out of range: must be 2 or 3");
 	e = d;
-	e.grid.stretch.y = 1.05;
+	e.grid.stretch.y() = 1.05;
 	expectError(e, "grid.stretch.y = 1.05 is not supported");
 	e = d;
 	e.bc[0].type = BcType::Periodic;
@@ -516,7 +516,7 @@ TEST(Input, BadGridsAndParametersAreClearErrors)
 	e.checkpoint_every = 10;
 	expectError(e, "checkpoint_path is empty");
 	e = d;
-	e.frame.velocity_W.y = std::nan("");
+	e.frame.velocity_W.y() = std::nan("");
 	expectError(e, "frame: velocity_W, acceleration_W and frame_position_W must be finite");
 	// 2D ignores nz
 	SolverDef two = makeDef(2, 8, 1.0, BcType::Wall);

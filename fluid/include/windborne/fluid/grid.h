@@ -18,19 +18,16 @@
 #ifndef WINDBORNE_FLUID_GRID_H
 #define WINDBORNE_FLUID_GRID_H
 
+#include <Eigen/Core>
+
 #include <cstddef>
 #include <vector>
 
 namespace wb::fluid {
 
-struct Vec3
-{
-	double x = 0.0, y = 0.0, z = 0.0;
-};
-
-inline Vec3 operator+(const Vec3& a, const Vec3& b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-inline Vec3 operator-(const Vec3& a, const Vec3& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-inline Vec3 operator*(double s, const Vec3& a) { return {s * a.x, s * a.y, s * a.z}; }
+// a 3-vector (x, y, z) of the fluid side: positions (m), velocities (m/s), accelerations (m/s^2).
+// Eigen does not initialise its vectors: every declaration gives a value (Vec3::Zero() for zero).
+using Vec3 = Eigen::Vector3d;
 
 // Definition of a grid (documented defaults; validated in one place, Grid's constructor).
 struct GridDef
@@ -59,7 +56,7 @@ public:
 	int gz = kGhost;             // ghost layers in z: kGhost in 3D, 0 in 2D
 	double lx = 0, ly = 0, lz = 0;
 	double dx = 0, dy = 0, dz = 0;  // cell size (m); in 2D dz = lz
-	Vec3 origin_F;
+	Vec3 origin_F = Vec3::Zero();
 	std::ptrdiff_t sy = 0, sz = 0;  // strides of j and k (the stride of i is 1)
 	std::size_t size = 0;           // number of doubles in one field, ghosts included
 
@@ -72,12 +69,12 @@ public:
 	double cellVolume() const { return dx * dy * dz; }
 
 	// face (f) and centre (c) coordinates in the frame (m)
-	double xf(int i) const { return origin_F.x + i * dx; }
-	double yf(int j) const { return origin_F.y + j * dy; }
-	double zf(int k) const { return origin_F.z + k * dz; }
-	double xc(int i) const { return origin_F.x + (i + 0.5) * dx; }
-	double yc(int j) const { return origin_F.y + (j + 0.5) * dy; }
-	double zc(int k) const { return origin_F.z + (k + 0.5) * dz; }
+	double xf(int i) const { return origin_F.x() + i * dx; }
+	double yf(int j) const { return origin_F.y() + j * dy; }
+	double zf(int k) const { return origin_F.z() + k * dz; }
+	double xc(int i) const { return origin_F.x() + (i + 0.5) * dx; }
+	double yc(int j) const { return origin_F.y() + (j + 0.5) * dy; }
+	double zc(int k) const { return origin_F.z() + (k + 0.5) * dz; }
 };
 
 // One scalar field on the grid (cell- or face-centred, see the layout above). Unchecked access in

@@ -109,7 +109,7 @@ public:
 private:
 	InflowTurbulenceDef m_def;
 	double m_speed = 0.0;   // |U|
-	Vec3 m_e;               // U / |U|
+	Vec3 m_e = Vec3::Zero();  // U / |U|
 	double m_uc = 0.0;      // convection speed
 	double m_a = 0.0, m_kmax = 0.0, m_amp = 0.0;
 	std::vector<Vec3> m_k, m_sigma, m_tau;

@@ -89,8 +89,8 @@ enum class Advection : int
 // Prescribed motion of the frame (the box) in world: velocity V(t) and acceleration dV/dt.
 struct FrameMotion
 {
-	Vec3 velocity_W;      // V (m/s)
-	Vec3 acceleration_W;  // dV/dt (m/s^2)
+	Vec3 velocity_W = Vec3::Zero();      // V (m/s)
+	Vec3 acceleration_W = Vec3::Zero();  // dV/dt (m/s^2)
 };
 using FrameMotionFn = std::function<FrameMotion(double t)>;
 
@@ -321,7 +321,7 @@ private:
 	double m_time = 0.0;
 	std::int64_t m_step = 0;
 	double m_lastDt = 0.0;
-	Vec3 m_framePos_W;
+	Vec3 m_framePos_W = Vec3::Zero();
 	FrameMotion m_frameConst;   // setFrameMotion(const FrameMotion&) state
 	double m_frameT0 = 0.0;     // time the constant-acceleration motion was set
 	FrameMotionFn m_frameFn;
