@@ -178,7 +178,7 @@ TEST(InflowTurbulence, SampledStatisticsMatchTargets)
 TEST(InflowTurbulence, DivergenceFreeAndGradientConsistent)
 {
 	const InflowTurbulence gen(baseDef());
-	for (const Vec3 x : {Vec3{0.1, 0.3, -0.2}, Vec3{1.7, -0.4, 0.9}})
+	for (const Vec3& x : {Vec3{0.1, 0.3, -0.2}, Vec3{1.7, -0.4, 0.9}})
 	{
 		const double t = 0.37;
 		const Gradient3 g = gen.fluctuationGradient(x, t);
