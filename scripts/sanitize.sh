@@ -5,7 +5,10 @@
 WB_BUILD="${WB_SANITIZE_BUILD:-$(cd "$(dirname "$0")/.." && pwd)/build-sanitize}"
 source "$(dirname "$0")/common.sh"
 wb_install_deps
-wb_build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWB_SANITIZE=ON -DWB_BUILD_BENCH=OFF
+# The Python module, the viewer and MPI are left out: their runtimes (CPython, Mesa's EGL, Open MPI)
+# are not built with the sanitizers and cannot host an instrumented library or report cleanly.
+wb_build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWB_SANITIZE=ON -DWB_BUILD_BENCH=OFF -DWB_BUILD_PYTHON=OFF \
+  -DCMAKE_DISABLE_FIND_PACKAGE_glfw3=ON -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON
 cd "$WB_BUILD"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
