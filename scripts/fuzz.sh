@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The short fuzz runs: a clang build of fuzz/ in build/fuzz (libFuzzer, AddressSanitizer,
 # UndefinedBehaviorSanitizer) and its ctests (label validation), each target 20000 runs from its
-# seed corpus. Needs clang and libfuzzer-14-dev (scripts/common.sh installs them).
+# seed corpus. Needs clang, libfuzzer-14-dev and libomp-dev (scripts/common.sh installs them).
 source "$(dirname "$0")/common.sh"
 wb_install_deps
 FUZZ_BUILD="$WB_BUILD/fuzz"
