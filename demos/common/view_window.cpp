@@ -128,14 +128,14 @@ void onScroll(GLFWwindow* w, double, double dy)
 	state(w).camera.zoom(std::pow(0.9, dy));
 }
 
-struct GlfwSession
+struct GlfwLibrary
 {
-	GlfwSession()
+	GlfwLibrary()
 	{
 		if (!glfwInit())
 			throw InputError("wb_view: no window can be opened (GLFW could not initialise: no display?): use --headless --out DIR");
 	}
-	~GlfwSession() { glfwTerminate(); }
+	~GlfwLibrary() { glfwTerminate(); }
 };
 
 }  // namespace
@@ -144,7 +144,7 @@ namespace {
 
 void runWindow(const Replay& replay, LiveScene* live, const OrbitCamera& camera, int width, int height)
 {
-	GlfwSession session;
+	GlfwLibrary glfw;
 	glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 2);
 	glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 1);
 	glfwWindowHint(GLFW_SAMPLES, 4);

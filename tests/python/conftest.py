@@ -16,12 +16,12 @@ def _path(name):
     return pathlib.Path(value)
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture
 def bin_dir():
     return _path("WB_BIN_DIR")
 
 
-@pytest.fixture(scope="session")
+@pytest.fixture
 def source_dir():
     return _path("WB_SOURCE_DIR")
 
