@@ -275,12 +275,11 @@ int run(int argc, char** argv)
 
 	// fly the others, --jobs at a time; each flight's files as soon as it completes, summary last
 	const auto t0 = std::chrono::steady_clock::now();
-	std::vector<std::string> errors(cs.size());
-	std::vector<char> simErr(cs.size(), 0), inputErr(cs.size(), 0);
+	SweepFailures failures(cs.size());
 #pragma omp parallel for schedule(dynamic, 1) num_threads(static_cast<int>(jobs))
 	for (int k = 0; k < static_cast<int>(toFly.size()); ++k) {
 		const std::size_t i = static_cast<std::size_t>(toFly[std::size_t(k)]);
-		try {
+		failures.guard(i, [&] {
 			FlightResult r = runFlight(cs[i]);
 			SweepFlight& f = fs[i];
 			f.config = cs[i];
@@ -291,26 +290,10 @@ int run(int argc, char** argv)
 			writeFileAtomically(path + ".csv", sweepCsv(f, every));
 			writeFileAtomically(path + "_traj.csv", trajectoryCsv(f.rows));
 			writeFileAtomically(path + "_summary.json", f.summary.dump(2));
-		} catch (const SimulationError& e) {
-			errors[i] = e.what();
-			simErr[i] = 1;
-		} catch (const InputError& e) {
-			errors[i] = e.what();
-			inputErr[i] = 1;
-		} catch (const std::exception& e) {
-			errors[i] = e.what();
-		}
+		});
 	}
 	const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-	for (std::size_t i = 0; i < cs.size(); ++i) {
-		if (errors[i].empty()) continue;
-		const std::string where = "flight alpha0 = " + formatNumber(cs[i].alpha0_deg) + " deg: ";
-		if (simErr[i])
-			throw InputError("--dt = " + formatNumber(base.dt) + " s: the simulation stopped in " + where + errors[i] +
-			                 " (use a smaller --dt)");
-		if (inputErr[i]) throw InputError(where + errors[i]);
-		throw std::runtime_error(where + errors[i]);
-	}
+	failures.throwFirst(cs);
 	// a kept flight's table follows this run's --every
 	for (const SweepFlight& f : fs)
 		if (f.reused) {

@@ -136,6 +136,7 @@ if(WB_BUILD_DEMOS)
     demos/scene_test.cpp
     demos/scene_wake_test.cpp
     demos/seedfigs_test.cpp
+    demos/sweep_failures_test.cpp
     demos/sweep_test.cpp
     demos/tool_version_test.cpp
     demos/trajectory_csv_test.cpp

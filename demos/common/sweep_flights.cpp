@@ -13,6 +13,19 @@
 
 namespace wb {
 
+void SweepFailures::throwFirst(const std::vector<FlightConfig>& cs) const
+{
+	for (std::size_t i = 0; i < m_kind.size(); ++i) {
+		if (m_kind[i] == Kind::None) continue;
+		const std::string where = "flight alpha0 = " + formatNumber(cs[i].alpha0_deg) + " deg: ";
+		if (m_kind[i] == Kind::Simulation)
+			throw InputError("--dt = " + formatNumber(cs[i].dt) + " s: the simulation stopped in " + where + m_what[i] +
+			                 " (use a smaller --dt)");
+		if (m_kind[i] == Kind::Input) throw InputError(where + m_what[i]);
+		throw std::runtime_error(where + m_what[i]);
+	}
+}
+
 void visitSweepRunOptions(OptionVisitor& v, SweepRunOptions& s)
 {
 	v.integer({"jobs", "", "N", "", "flights flown at the same time",

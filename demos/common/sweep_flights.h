@@ -16,6 +16,7 @@
 #include "flight.h"
 #include "json.h"
 #include "option_table.h"
+#include "windborne/errors.h"
 
 namespace wb {
 
@@ -30,6 +31,42 @@ struct SweepFlight {
 	bool landed() const { return summary["landed"].asBool(); }
 	double flightTime() const { return summary["flight_time"].asNumber(); }  // [s]
 	double wind() const { return config.wind; }                               // U [m/s]
+};
+
+// The failures of a sweep's flights flown in parallel: each flight records its own in its slot
+// (guard), and after the loop throwFirst() raises the first in alpha0 order with wb_sweep's
+// message: a broken simulation guard as an InputError naming --dt, bad input as an InputError,
+// anything else as a std::runtime_error, each prefixed "flight alpha0 = A deg: ".
+class SweepFailures {
+public:
+	explicit SweepFailures(std::size_t flights) : m_kind(flights, Kind::None), m_what(flights) {}
+
+	// runs fly(); an exception becomes flight i's failure
+	template <class F>
+	void guard(std::size_t i, F&& fly)
+	{
+		try {
+			fly();
+		} catch (const SimulationError& e) {
+			record(i, Kind::Simulation, e.what());
+		} catch (const InputError& e) {
+			record(i, Kind::Input, e.what());
+		} catch (const std::exception& e) {
+			record(i, Kind::Other, e.what());
+		}
+	}
+	// cs[i] is flight i's configuration (its alpha0 and dt name the flight in the message)
+	void throwFirst(const std::vector<FlightConfig>& cs) const;
+
+private:
+	enum class Kind : char { None, Simulation, Input, Other };
+	void record(std::size_t i, Kind kind, const char* what)
+	{
+		m_kind[i] = kind;
+		m_what[i] = what;
+	}
+	std::vector<Kind> m_kind;
+	std::vector<std::string> m_what;
 };
 
 // wb_sweep's options besides the flight table and its --out folder, listed once (option_table.h;

@@ -135,35 +135,17 @@ std::vector<Flight> sweep(const py::kwargs& options)
 
 	const int n = static_cast<int>(cs.size());
 	std::vector<FlightResult> results(cs.size());
-	std::vector<std::string> errors(cs.size());
-	std::vector<char> simErr(cs.size(), 0), inputErr(cs.size(), 0);
+	SweepFailures failures(cs.size());
 	{
 		py::gil_scoped_release release;
 #pragma omp parallel for schedule(dynamic, 1) num_threads(static_cast<int>(run.jobs))
 		for (int i = 0; i < n; ++i) {
-			try {
-				results[std::size_t(i)] = runFlight(cs[std::size_t(i)]);
-			} catch (const SimulationError& e) {
-				errors[std::size_t(i)] = e.what();
-				simErr[std::size_t(i)] = 1;
-			} catch (const InputError& e) {
-				errors[std::size_t(i)] = e.what();
-				inputErr[std::size_t(i)] = 1;
-			} catch (const std::exception& e) {
-				errors[std::size_t(i)] = e.what();
-			}
+			const std::size_t f = std::size_t(i);
+			failures.guard(f, [&] { results[f] = runFlight(cs[f]); });
 		}
 	}
 	// the first failed flight in alpha0 order, with wb_sweep's message
-	for (std::size_t i = 0; i < cs.size(); ++i) {
-		if (errors[i].empty()) continue;
-		const std::string where = "flight alpha0 = " + formatNumber(cs[i].alpha0_deg) + " deg: ";
-		if (simErr[i])
-			throw InputError("--dt = " + formatNumber(base.dt) + " s: the simulation stopped in " + where + errors[i] +
-			                 " (use a smaller --dt)");
-		if (inputErr[i]) throw InputError(where + errors[i]);
-		throw std::runtime_error(where + errors[i]);
-	}
+	failures.throwFirst(cs);
 	std::vector<Flight> out;
 	for (std::size_t i = 0; i < cs.size(); ++i) out.push_back(flightOutput(cs[i], results[i], "wb_sweep", args));
 	return out;
