@@ -166,6 +166,10 @@ struct FlightRow {
 	long step = 0;           // step index (t = step dt)
 };
 
+// The row of `body`'s state now (centroid position, orientation, velocities in world), at time t
+// [s] and step index `step`; the loads F_W, M_W are left zero.
+FlightRow bodyStateRow(const btRigidBody* body, double t, long step);
+
 // Statistics of a coupled flight (the summary's cfd block).
 struct CfdFlightStats {
 	bool used = false;

@@ -30,19 +30,6 @@ namespace wb {
 
 namespace {
 
-FlightRow readState(const btRigidBody* b, double t, long step)
-{
-	FlightRow r;
-	r.t = t;
-	r.step = step;
-	const btTransform& X = b->getCenterOfMassTransform();
-	r.x_WP = X.getOrigin();
-	r.q_WP = X.getRotation();
-	r.v_WP = b->getLinearVelocity();
-	r.w_WP = b->getAngularVelocity();
-	return r;
-}
-
 // the classifier of windborne/flight_mode.h over the flight up to the impact state
 FlightModeResult classifyFlight(const FlightResult& r)
 {
@@ -195,6 +182,19 @@ void loadCheckpoint(const FlightConfig& c, LoopState& ls, AeroPlugin& plugin, Cf
 
 }  // namespace
 
+FlightRow bodyStateRow(const btRigidBody* b, double t, long step)
+{
+	FlightRow r;
+	r.t = t;
+	r.step = step;
+	const btTransform& X = b->getCenterOfMassTransform();
+	r.x_WP = X.getOrigin();
+	r.q_WP = X.getRotation();
+	r.v_WP = b->getLinearVelocity();
+	r.w_WP = b->getAngularVelocity();
+	return r;
+}
+
 FlightResult runFlight(const FlightConfig& c, const FlightRunControl& control)
 {
 	const auto wallStart = std::chrono::steady_clock::now();
@@ -325,7 +325,7 @@ FlightResult runFlight(const FlightConfig& c, const FlightRunControl& control)
 		else dt = std::min(dt, tEnd - t);
 		return dt;
 	};
-	if (ls.released && ls.rows.empty()) ls.rows.push_back(readState(rb, plugin.time() - hold, ls.step));
+	if (ls.released && ls.rows.empty()) ls.rows.push_back(bodyStateRow(rb, plugin.time() - hold, ls.step));
 	while (true)
 	{
 		const double t = plugin.time();
@@ -333,11 +333,11 @@ FlightResult runFlight(const FlightConfig& c, const FlightRunControl& control)
 		{
 			release();
 			ls.released = true;
-			ls.rows.push_back(readState(rb, t - hold, ls.step));
+			ls.rows.push_back(bodyStateRow(rb, t - hold, ls.step));
 		}
 		if (ls.released && (t >= tEnd - 1e-12 || plugin.impact(id).happened)) break;
 		const double dt = stepLength(t);
-		if (!ls.released) ls.holdRows.push_back(readState(rb, t - hold, -1));
+		if (!ls.released) ls.holdRows.push_back(bodyStateRow(rb, t - hold, -1));
 		world.stepSimulation(dt, 0);
 		++ls.totalSteps;
 		if (!ls.released)
@@ -351,7 +351,7 @@ FlightResult runFlight(const FlightConfig& c, const FlightRunControl& control)
 			last.F_W = plugin.lastLoad(id).F_W;
 			last.M_W = plugin.lastLoad(id).M_W;
 			++ls.step;
-			ls.rows.push_back(readState(rb, plugin.time() - hold, ls.step));
+			ls.rows.push_back(bodyStateRow(rb, plugin.time() - hold, ls.step));
 		}
 		const double tr = plugin.time() - hold;
 		if (outputs) outputs->afterStep(*cfdModel, tr, plugin.time());

@@ -23,18 +23,6 @@ FlightRow flightRow(const TrajectoryRow& r)
 	return f;
 }
 
-FlightRow currentRow(const btRigidBody* b, double t, long step)
-{
-	FlightRow f;
-	f.t = t;
-	f.step = step;
-	const btTransform& X = b->getCenterOfMassTransform();
-	f.x_WP = X.getOrigin();
-	f.q_WP = X.getRotation();
-	f.v_WP = b->getLinearVelocity();
-	f.w_WP = b->getAngularVelocity();
-	return f;
-}
 
 }  // namespace
 
@@ -93,7 +81,7 @@ void LiveScene::refresh()
 		rows.resize(m_copied[i]);
 		for (std::size_t r = m_copied[i]; r < recorded.size(); ++r) rows.push_back(flightRow(recorded[r]));
 		m_copied[i] = recorded.size();
-		if (rows.empty() || rows.back().step < s.steps()) rows.push_back(currentRow(b, s.time(), s.steps()));
+		if (rows.empty() || rows.back().step < s.steps()) rows.push_back(bodyStateRow(b, s.time(), s.steps()));
 		if (plate)
 		{
 			const ImpactRecord& hit = s.impact(k);
