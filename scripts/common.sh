@@ -12,7 +12,8 @@ WB_PACKAGES=(build-essential cmake pkg-config libbullet-dev libeigen3-dev
              python3-dev python3-numpy python3-pytest pybind11-dev
              libglfw3-dev libgl-dev libegl-dev libopengl-dev libegl-mesa0 libgl1-mesa-dri  # wb_view
              nlohmann-json3-dev
-             clang libfuzzer-14-dev libomp-dev)  # fuzz/: clang, libFuzzer, clang's OpenMP
+             clang libfuzzer-14-dev libclang-rt-14-dev libomp-dev)  # fuzz/: clang, libFuzzer, its
+             # sanitizer runtimes (only a Recommends of clang), clang's OpenMP
 # wb_ensemble across MPI ranks (the build works without them: one process)
 WB_PACKAGES+=(libopenmpi-dev openmpi-bin)
 

@@ -7,7 +7,9 @@ source "$(dirname "$0")/common.sh"
 wb_install_deps
 # The Python module, the viewer and MPI are left out: their runtimes (CPython, Mesa's EGL, Open MPI)
 # are not built with the sanitizers and cannot host an instrumented library or report cleanly.
-wb_build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWB_SANITIZE=ON -DWB_BUILD_BENCH=OFF -DWB_BUILD_PYTHON=OFF \
+# -O1 -g1: line tables for the reports and assertions on; on 2 cores the build and the fast tests
+# take 15.5 min against 18.6 min at RelWithDebInfo (-O2 -g), the tests 125 s against 115 s.
+wb_build -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DWB_SANITIZE=ON -DWB_BUILD_BENCH=OFF -DWB_BUILD_PYTHON=OFF \
   -DCMAKE_DISABLE_FIND_PACKAGE_glfw3=ON -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON
 cd "$WB_BUILD"
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:strict_string_checks=1}"

@@ -202,3 +202,15 @@ add_test(NAME Package.ConsumerBuildsAgainstInstallTree
                  "-DWB_LINK_FLAGS=${WB_CONSUMER_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(Package.ConsumerBuildsAgainstInstallTree PROPERTIES LABELS "package;fast" TIMEOUT 300)
+
+# fuzz/: a clang build of the fuzz targets in build/fuzz and their short runs (the normal build is
+# g++; without clang++ the ctest is not added and configure says so)
+find_program(WB_CLANGXX NAMES clang++ clang++-14)
+if(NOT WB_CLANGXX)
+  message(STATUS "windborne: clang++ not found, so the fuzz ctest is not added (scripts/common.sh installs clang)")
+elseif(NOT WB_FUZZ)
+  add_test(NAME Fuzz.FileReadersSurviveShortFuzzRuns
+           COMMAND ${CMAKE_COMMAND} -DWB_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DWB_FUZZ_BUILD=${CMAKE_BINARY_DIR}/fuzz
+                   -DWB_CLANGXX=${WB_CLANGXX} -DWB_JOBS=2 -P ${PROJECT_SOURCE_DIR}/fuzz/run_fuzz.cmake)
+  set_tests_properties(Fuzz.FileReadersSurviveShortFuzzRuns PROPERTIES LABELS "fuzz;validation" TIMEOUT 1200)
+endif()

@@ -189,7 +189,16 @@ void bindScene(py::module_& m)
 	    .def_readwrite("power_law", &SceneWind::power_law, "PowerLaw profile (kind 'power_law')")
 	    .def_readwrite("log_law", &SceneWind::log_law, "LogLaw profile (kind 'log_law')")
 	    .def_readwrite("ramp", &SceneWind::ramp,
-	                   "storm ramp [m/s^2], >= 0 (default 0: steady): the field is scaled by min(ramp t / U_ref, 1)");
+	                   "storm ramp [m/s^2], >= 0 (default 0: steady): the field is scaled by min(ramp t / U_ref, 1)")
+	    .def_readwrite("building_wake", &SceneWind::building_wake,
+	                   "True: the wind solver's mean 3D flow around buildings[0] inside its solved box (needs a power or "
+	                   "log profile and the building on the ground; default False)")
+	    .def_readwrite("wake_cells_per_height", &SceneWind::wake_cells_per_height,
+	                   "solver cells across the building's height, [4, 32] (default 8)")
+	    .def_readwrite("wake_spin_up", &SceneWind::wake_spin_up,
+	                   "solver time before averaging, in H / U(H), (0, 1000] (default 20)")
+	    .def_readwrite("wake_average", &SceneWind::wake_average,
+	                   "solver averaging time, in H / U(H), (0, 1000] (default 40)");
 	vecField(wind, "uniform_W", &SceneWind::uniform_W, "u_air_W everywhere [m/s] (kind 'uniform'; default (20, 0, 0))");
 
 	py::class_<SceneDef> def(m, "SceneDef",

@@ -5,23 +5,17 @@
 file(REMOVE_RECURSE "${WB_WORK}")
 set(prefix "${WB_WORK}/prefix")
 
-function(run)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    string(REPLACE ";" " " line "${ARGN}")
-    message(FATAL_ERROR "consumer test: '${line}' failed (${rc})")
-  endif()
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/../../cmake/WbRunChecked.cmake")
 
-run(${CMAKE_COMMAND} --install "${WB_BUILD_DIR}" --prefix "${prefix}" --component Development)
+wb_run_checked("consumer test" ${CMAKE_COMMAND} --install "${WB_BUILD_DIR}" --prefix "${prefix}" --component Development)
 foreach(f ${WB_LIBDIR}/cmake/windborne/windborneConfig.cmake ${WB_LIBDIR}/cmake/windborne/windborneConfigVersion.cmake
           include/windborne/aero_plugin.h include/windborne/fluid/solver.h include/windborne/cfd/cfd_model.h)
   if(NOT EXISTS "${prefix}/${f}")
     message(FATAL_ERROR "consumer test: the install tree lacks ${f}")
   endif()
 endforeach()
-run(${CMAKE_COMMAND} -S "${WB_CONSUMER_SOURCE}" -B "${WB_WORK}/build" -DCMAKE_BUILD_TYPE=Release
+wb_run_checked("consumer test" ${CMAKE_COMMAND} -S "${WB_CONSUMER_SOURCE}" -B "${WB_WORK}/build" -DCMAKE_BUILD_TYPE=Release
     "-DCMAKE_PREFIX_PATH=${prefix}" "-DCMAKE_CXX_COMPILER=${WB_CXX_COMPILER}"
     "-DCMAKE_CXX_FLAGS=${WB_CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${WB_LINK_FLAGS}")
-run(${CMAKE_COMMAND} --build "${WB_WORK}/build")
-run("${WB_WORK}/build/consumer")
+wb_run_checked("consumer test" ${CMAKE_COMMAND} --build "${WB_WORK}/build")
+wb_run_checked("consumer test" "${WB_WORK}/build/consumer")

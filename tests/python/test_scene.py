@@ -100,6 +100,36 @@ def test_log_law_wind_and_ramp_closed_forms():
     assert u[0] == pytest.approx(min(2.0 * s.time / 20.0, 1.0) * 20.0 * math.log(30 / 0.03) / math.log(10 / 0.03), rel=1e-12)
 
 
+def wake_scene(building_wake):
+    scene = windborne.SceneDef(model="qs2")
+    scene.add_building(windborne.BuildingDef(center_W=(0.0, 3.0, 0.0), size=(6.0, 6.0, 6.0)))
+    scene.wind.power_law.u_ref = 15.0
+    scene.wind.building_wake = building_wake
+    scene.wind.wake_cells_per_height = 4.0
+    scene.wind.wake_spin_up = 10.0
+    scene.wind.wake_average = 20.0
+    return windborne.Scene(scene)
+
+
+def test_building_wake_slows_the_wind_behind_the_building_and_outside_its_box_is_the_profile():
+    wake, bare = wake_scene(True), wake_scene(False)
+    # one building height behind the lee wall, at half its height, on the centre plane
+    behind = (9.0, 3.0, 0.0)
+    assert wake.wind_at(behind)[0] < 0.5 * bare.wind_at(behind)[0]
+    # beside the solved box (more than 3 H beyond the side walls): the bare profile, exactly
+    beside = (9.0, 3.0, 40.0)
+    assert wake.wind_at(beside) == bare.wind_at(beside)
+
+
+def test_building_wake_settings_are_checked_when_the_scene_is_built():
+    with pytest.raises(ValueError, match=r"^wind.building_wake = true needs a building"):
+        windborne.Scene(windborne.SceneDef(wind=windborne.SceneWind(building_wake=True)))
+    d = windborne.SceneDef(wind=windborne.SceneWind(building_wake=True, wake_cells_per_height=2.0))
+    d.add_building(windborne.BuildingDef(center_W=(0.0, 3.0, 0.0), size=(6.0, 6.0, 6.0)))
+    with pytest.raises(ValueError, match=r"^wind.wake_cells_per_height = 2"):
+        windborne.Scene(d)
+
+
 def test_plate_in_wind_is_carried_downwind():
     scene = windborne.SceneDef(model="qs3d")
     scene.add_plate(windborne.PlateDef(x_WP=(0, 12, 0), q_WP=(math.cos(0.25), 0, 0, math.sin(0.25))))
