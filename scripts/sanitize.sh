@@ -7,8 +7,9 @@ source "$(dirname "$0")/common.sh"
 wb_install_deps
 # The Python module, the viewer and MPI are left out: their runtimes (CPython, Mesa's EGL, Open MPI)
 # are not built with the sanitizers and cannot host an instrumented library or report cleanly.
-# -O1 -g1: line tables for the reports and assertions on; on 2 cores the build and the fast tests
-# take 15.5 min against 18.6 min at RelWithDebInfo (-O2 -g), the tests 125 s against 115 s.
+# -O1 -g1: line tables for the reports and assertions on (tests/ compiles its drivers at -O0). On
+# 2 idle cores the build and the fast tests take 11.2 min, against 18.6 min with everything at
+# RelWithDebInfo (-O2 -g); the tests' time is the same within the noise (111 s against 115 s).
 wb_build -DCMAKE_BUILD_TYPE=Debug "-DCMAKE_CXX_FLAGS_DEBUG=-O1 -g1" -DWB_SANITIZE=ON -DWB_BUILD_BENCH=OFF -DWB_BUILD_PYTHON=OFF \
   -DCMAKE_DISABLE_FIND_PACKAGE_glfw3=ON -DCMAKE_DISABLE_FIND_PACKAGE_MPI=ON
 cd "$WB_BUILD"

@@ -1,5 +1,11 @@
 include(GoogleTest)
 
+# Under the sanitizers the test drivers compile at -O0, in a third of their -O1 time; the code
+# they check (libraries and tools) keeps the build's -O1.
+if(WB_SANITIZE)
+  add_compile_options(-O0)
+endif()
+
 # Labels: every test carries its area (plugin, cfd, fluid, demos, package) and either `fast` or
 # `validation`. `ctest -L fast` is the quick check (under two minutes on 2 cores); `validation`
 # holds the heavy cases (3D flows, long flights); plain `ctest` runs both.
