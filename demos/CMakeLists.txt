@@ -4,6 +4,7 @@
 add_library(windborne_demo_common
   common/atomic_file.cpp
   common/body_outline.cpp
+  common/body_row.cpp
   common/canvas.cpp
   common/cfd_flight_outputs.cpp
   common/cli.cpp

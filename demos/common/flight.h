@@ -24,6 +24,7 @@
 #include <LinearMath/btQuaternion.h>
 #include <LinearMath/btVector3.h>
 
+#include "body_row.h"
 #include "json.h"
 #include "windborne/aero_plugin.h"
 #include "windborne/dimensionless.h"
@@ -152,23 +153,8 @@ bool gravityScaled(const FlightConfig& c);
 // q0 = q(+Y, yaw) * q(+Z, -alpha0).
 btQuaternion initialOrientation(double alpha0_deg, double yaw_deg);
 
-// One trajectory row: the state at time t and the aerodynamic load computed from that state
-// (the load applied in the step that starts at t). World frame, centroid, SI. The final row has
-// no step after it: its load comes from one extra call of the (quasi-steady) model on that state.
-struct FlightRow {
-	double t = 0;            // [s]
-	btVector3 x_WP{0, 0, 0};   // [m]
-	btQuaternion q_WP{0, 0, 0, 1};
-	btVector3 v_WP{0, 0, 0};   // [m/s]
-	btVector3 w_WP{0, 0, 0};   // [rad/s]
-	btVector3 F_W{0, 0, 0};    // aerodynamic force only [N]
-	btVector3 M_W{0, 0, 0};    // aerodynamic moment about the centroid [N m]
-	long step = 0;           // step index (t = step dt)
-};
-
-// The row of `body`'s state now (centroid position, orientation, velocities in world), at time t
-// [s] and step index `step`; the loads F_W, M_W are left zero.
-FlightRow bodyStateRow(const btRigidBody* body, double t, long step);
+// A flight's rows are FlightRow (body_row.h). The final row has no step after it: its load comes
+// from one extra call of the (quasi-steady) model on that state.
 
 // Statistics of a coupled flight (the summary's cfd block).
 struct CfdFlightStats {

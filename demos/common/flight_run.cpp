@@ -182,19 +182,6 @@ void loadCheckpoint(const FlightConfig& c, LoopState& ls, AeroPlugin& plugin, Cf
 
 }  // namespace
 
-FlightRow bodyStateRow(const btRigidBody* b, double t, long step)
-{
-	FlightRow r;
-	r.t = t;
-	r.step = step;
-	const btTransform& X = b->getCenterOfMassTransform();
-	r.x_WP = X.getOrigin();
-	r.q_WP = X.getRotation();
-	r.v_WP = b->getLinearVelocity();
-	r.w_WP = b->getAngularVelocity();
-	return r;
-}
-
 FlightResult runFlight(const FlightConfig& c, const FlightRunControl& control)
 {
 	const auto wallStart = std::chrono::steady_clock::now();

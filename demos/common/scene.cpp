@@ -442,15 +442,7 @@ void Scene::updateRoofs()
 
 void Scene::record(std::vector<TrajectoryRow>& rows, const btRigidBody* b) const
 {
-	TrajectoryRow r;
-	r.t = time();
-	r.step = m_steps;
-	const btTransform& X = b->getCenterOfMassTransform();
-	r.x_WP = X.getOrigin();
-	r.q_WP = X.getRotation();
-	r.v_WP = b->getLinearVelocity();
-	r.w_WP = b->getAngularVelocity();
-	rows.push_back(r);
+	rows.push_back(bodyStateRow(b, time(), m_steps));
 }
 
 void Scene::step()
@@ -683,30 +675,9 @@ std::string sceneDescriptionJson(const Scene& scene)
 long writeSceneParaView(const Scene& scene, const std::string& dir, double every)
 {
 	// the plates' rows, then the roof sheets'
-	const int n = scene.plateCount() + scene.sheetCount();
-	std::vector<std::vector<FlightRow>> rows(static_cast<std::size_t>(n));
 	std::vector<RecordedBody> bodies;
-	for (int i = 0; i < n; ++i)
-	{
-		const std::vector<TrajectoryRow>& recorded =
-		    i < scene.plateCount() ? scene.trajectory(i) : scene.sheetTrajectory(i - scene.plateCount());
-		for (const TrajectoryRow& t : recorded)
-		{
-			FlightRow r;
-			r.t = t.t;
-			r.x_WP = t.x_WP;
-			r.q_WP = t.q_WP;
-			r.v_WP = t.v_WP;
-			r.w_WP = t.w_WP;
-			r.F_W = t.F_W;
-			r.M_W = t.M_W;
-			r.step = t.step;
-			rows[std::size_t(i)].push_back(r);
-		}
-	}
-	for (int i = 0; i < scene.plateCount(); ++i) bodies.push_back(RecordedBody{scene.plate(i).geometry(), &rows[std::size_t(i)]});
-	for (int i = 0; i < scene.sheetCount(); ++i)
-		bodies.push_back(RecordedBody{scene.sheet(i).geometry(), &rows[std::size_t(scene.plateCount() + i)]});
+	for (int i = 0; i < scene.plateCount(); ++i) bodies.push_back(RecordedBody{scene.plate(i).geometry(), &scene.trajectory(i)});
+	for (int i = 0; i < scene.sheetCount(); ++i) bodies.push_back(RecordedBody{scene.sheet(i).geometry(), &scene.sheetTrajectory(i)});
 	return writeParaViewFlights(dir, bodies, every);
 }
 

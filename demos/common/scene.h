@@ -23,6 +23,7 @@
 #include <BulletDynamics/ConstraintSolver/btFixedConstraint.h>
 #include <BulletCollision/CollisionShapes/btConvexHullShape.h>
 
+#include "body_row.h"
 #include "roof.h"
 #include "windborne/cfd/building_wake.h"
 #include "windborne/aero_plugin.h"
@@ -114,20 +115,8 @@ struct SheetRecord
 	btVector3 x_ground{0, 0, 0};  // centroid then [m]
 };
 
-// One trajectory row: the state at time t and the aerodynamic load computed from that state (the
-// load applied in the step that starts at t). World frame, about the centroid, SI. Same columns
-// as wb_flight's CSV.
-struct TrajectoryRow
-{
-	double t = 0;                  // [s]
-	btVector3 x_WP{0, 0, 0};       // [m]
-	btQuaternion q_WP{0, 0, 0, 1};
-	btVector3 v_WP{0, 0, 0};       // [m/s]
-	btVector3 w_WP{0, 0, 0};       // [rad/s]
-	btVector3 F_W{0, 0, 0};        // aerodynamic force [N]
-	btVector3 M_W{0, 0, 0};        // aerodynamic moment about the centroid [N m]
-	long step = 0;                 // t = step dt
-};
+// One trajectory row of a plate or sheet: the rows of wb_flight (body_row.h), same CSV columns.
+using TrajectoryRow = FlightRow;
 
 class Scene
 {

@@ -7,25 +7,6 @@
 
 namespace wb {
 
-namespace {
-
-FlightRow flightRow(const TrajectoryRow& r)
-{
-	FlightRow f;
-	f.t = r.t;
-	f.x_WP = r.x_WP;
-	f.q_WP = r.q_WP;
-	f.v_WP = r.v_WP;
-	f.w_WP = r.w_WP;
-	f.F_W = r.F_W;
-	f.M_W = r.M_W;
-	f.step = r.step;
-	return f;
-}
-
-
-}  // namespace
-
 LiveScene::LiveScene(const std::string& path) : m_config(readSceneConfig(path))
 {
 	m_scene = std::make_unique<Scene>(m_config.def);
@@ -79,7 +60,7 @@ void LiveScene::refresh()
 		std::vector<FlightRow>& rows = m_replay.bodies[i].rows;
 		// drop the previous current-state row, append the newly recorded rows, then the state now
 		rows.resize(m_copied[i]);
-		for (std::size_t r = m_copied[i]; r < recorded.size(); ++r) rows.push_back(flightRow(recorded[r]));
+		rows.insert(rows.end(), recorded.begin() + std::ptrdiff_t(m_copied[i]), recorded.end());
 		m_copied[i] = recorded.size();
 		if (rows.empty() || rows.back().step < s.steps()) rows.push_back(bodyStateRow(b, s.time(), s.steps()));
 		if (plate)
